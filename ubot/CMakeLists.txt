@@ -12,6 +12,7 @@ add_library(ubot_robots
   controller.cpp
   behaviour.cpp
   episode.cpp
+  fitness_oracle.cpp
 )
 target_include_directories(ubot_robots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ubot_robots PUBLIC ubot_engine PRIVATE nlohmann_json::nlohmann_json)
