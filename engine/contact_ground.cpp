@@ -49,13 +49,35 @@ int applyGroundContacts(const Model& m, Workspace& ws) {
   for (int b = 0; b < m.numBoxes(); ++b) {
     const Box& box = m.boxes[b];
     const int i = box.body;
-    const Mat3 R = ws.R[i] * box.pose.R;
     const Vec3 centre = ws.R[i] * box.pose.p + ws.p[i];
+    // A vertex touches only if depth - h vn > 0: bound |vn| by the box's
+    // fastest point, and skip a box none of whose vertices can reach the
+    // ground this step (a box in the air: a leg, a raised end), and then
+    // each vertex that cannot. kMargin keeps the test conservative under
+    // rounding.
+    constexpr double kMargin = 1e-9;
+    const double radius = box.half.norm();
+    const double reach = h * (pointVelocity(ws.v[i], centre).norm() + ang(ws.v[i]).norm() * radius) + kMargin;
+    if (o.ground_offset - n.dot(centre + ws.origin) + radius + reach < 0) {
+      for (int k = 0; k < 8; ++k) ws.ground_points[8 * b + k] = Workspace::GroundPoint{};
+      continue;
+    }
+    const Mat3 R = ws.R[i] * box.pose.R;
+    // Each vertex's depth is the centre's minus +-half_j (n . axis_j): three
+    // dot products rule out the vertices that cannot touch.
+    const double centre_depth = o.ground_offset - n.dot(centre + ws.origin);
+    const Vec3 rise = box.half.cwiseProduct(R.transpose() * n);
     for (int k = 0; k < 8; ++k) {
       const int slot = 8 * b + k;
       Workspace::GroundPoint& gp = ws.ground_points[slot];
       const Vec3 corner((k & 1) ? box.half.x() : -box.half.x(), (k & 2) ? box.half.y() : -box.half.y(),
                         (k & 4) ? box.half.z() : -box.half.z());
+      const double rough_depth = centre_depth - ((k & 1) ? rise.x() : -rise.x()) - ((k & 2) ? rise.y() : -rise.y()) -
+                                 ((k & 4) ? rise.z() : -rise.z());
+      if (rough_depth + reach < 0) {
+        gp = Workspace::GroundPoint{};
+        continue;
+      }
       const Vec3 x = centre + R * corner;  // in L
       const Vec3 xw = x + ws.origin;       // in W
       const double depth = o.ground_offset - n.dot(xw);
@@ -120,6 +142,14 @@ int finishGroundContacts(const Model& m, Workspace& ws, bool commit) {
     for (int k = 0; k < 8; ++k) {
       const int slot = 8 * b + k;
       Workspace::GroundPoint& gp = ws.ground_points[slot];
+      if (!gp.touching) {  // free: its anchor is never read
+        if (commit) {
+          ws.ground_mode[slot] = kFree;
+          ws.ground_force[slot] = 0;
+          gp.must_slide = false;
+        }
+        continue;
+      }
       Vec3 anchor = gp.on_plane;
       int mode = kFree;
       double fn = 0;

@@ -46,15 +46,21 @@ int applySelfContacts(const Model& m, Workspace& ws) {
   const ContactParams& cp = m.options.contact;
   const double h = m.options.dt;
   ws.num_self_points = 0;
+  if (m.box_pairs.empty()) return 0;
   BoxContact contacts[kMaxBoxContacts];
+  // Box centres once per box; orientations only for pairs that pass the
+  // broad phase (bounding spheres).
+  for (int b = 0; b < m.numBoxes(); ++b) {
+    const Box& box = m.boxes[b];
+    ws.box_centre[b] = ws.R[box.body] * box.pose.p + ws.p[box.body];
+  }
   for (const auto& [ia, ib] : m.box_pairs) {
     const Box& A = m.boxes[ia];
     const Box& B = m.boxes[ib];
-    const BoxGeom ga{ws.R[A.body] * A.pose.R, ws.R[A.body] * A.pose.p + ws.p[A.body], A.half};
-    const BoxGeom gb{ws.R[B.body] * B.pose.R, ws.R[B.body] * B.pose.p + ws.p[B.body], B.half};
-    // Broad phase: bounding spheres.
     const double reach = A.half.norm() + B.half.norm();
-    if ((ga.p - gb.p).squaredNorm() > reach * reach) continue;
+    if ((ws.box_centre[ia] - ws.box_centre[ib]).squaredNorm() > reach * reach) continue;
+    const BoxGeom ga{ws.R[A.body] * A.pose.R, ws.box_centre[ia], A.half};
+    const BoxGeom gb{ws.R[B.body] * B.pose.R, ws.box_centre[ib], B.half};
     const int nc = collideBoxes(ga, gb, contacts);
     for (int k = 0; k < nc; ++k) {
       const BoxContact& c = contacts[k];

@@ -18,7 +18,7 @@ struct Workspace {
         limit_force(m.numJoints(), 0),
         anchor(3 * m.numGroundPoints()), ground_mode(m.numGroundPoints()),
         ground_force(m.numGroundPoints()), ground_points(m.numGroundPoints()), f_ground(m.numBodies()),
-        self_points(8 * m.box_pairs.size()),
+        self_points(8 * m.box_pairs.size()), box_centre(m.numBoxes()),
         implicit_body(m.numBodies(), Mat6::Zero()) {}
 
   Vec3 origin = Vec3::Zero();   // L's origin in W (the root origin)
@@ -65,6 +65,7 @@ struct Workspace {
   };
   std::vector<SelfPoint> self_points;
   int num_self_points = 0;
+  std::vector<Vec3> box_centre;     // per box, in L (for the box-box broad phase)
   // Per body: the h*C + h^2*K of the ground contacts integrated implicitly
   // (the ABA adds it to the body's inertia; docs/engine.md).
   std::vector<Mat6> implicit_body;

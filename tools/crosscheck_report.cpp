@@ -166,7 +166,15 @@ int runCrosscheckReport(const CrosscheckOptions& o) {
     txt << "\n   gravity off, dt = " << fmt("%.0e", dt) << ": joints, Bullet one step behind "
         << fmt("%.2e", zero_g.shifted.joint) << " rad; base rotation " << fmt("%.2e", zero_g.shifted.base_rotation)
         << " rad; |L about COM| ours " << fmt("%.1e", zero_g.ours_momentum) << ", Bullet "
-        << fmt("%.1e", zero_g.bullet_momentum) << "  (" << fmt("%.1f", seconds_since(t0)) << " s)\n";
+        << fmt("%.1e", zero_g.bullet_momentum) << "\n";
+    // With the root held (and no gravity, so no joint sags into a limit) the
+    // two integrators are the same recursion one step apart: what is left is
+    // the joint dynamics themselves.
+    const peers::FreeFlightResult held =
+        peers::checkFreeFlight(robot, c, genes, dt, kFreeFlightSeconds, bs, false, true);
+    txt << "   root held, gravity off, dt = " << fmt("%.0e", dt) << ": joints, same step "
+        << fmt("%.2e", held.same_time.joint) << " rad, Bullet one step behind " << fmt("%.2e", held.shifted.joint)
+        << " rad  (" << fmt("%.1f", seconds_since(t0)) << " s)\n";
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& r : rs)
       rows.push_back({{"dt", r.dt},
@@ -181,6 +189,8 @@ int runCrosscheckReport(const CrosscheckOptions& o) {
                          {"gravity_off", {{"dt", dt},
                                           {"shifted_joint", zero_g.shifted.joint},
                                           {"shifted_base_rotation", zero_g.shifted.base_rotation},
+                                          {"root_held_shifted_joint", held.shifted.joint},
+                                          {"root_held_same_step_joint", held.same_time.joint},
                                           {"angular_momentum_about_com",
                                            {{"ours", zero_g.ours_momentum}, {"bullet", zero_g.bullet_momentum}}}}}};
   }

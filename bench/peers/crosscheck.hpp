@@ -47,7 +47,8 @@ struct FreeFlightResult {
   double ours_momentum = 0, bullet_momentum = 0;
 };
 FreeFlightResult checkFreeFlight(const ubot::Robot& r, ubot::ControllerType c, const std::vector<double>& genes,
-                                 double dt, double seconds, const BulletSettings& bs = {}, bool gravity = true);
+                                 double dt, double seconds, const BulletSettings& bs = {}, bool gravity = true,
+                                 bool fixed_base = false);
 // Genes for scenario 2: from the spec's ranges but |offset| + amplitude <= 1 rad,
 // so that no joint limit acts.
 std::vector<double> freeFlightGenes(ubot::ControllerType c, const ubot::Robot& r, std::uint64_t seed);

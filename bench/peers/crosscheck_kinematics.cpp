@@ -108,8 +108,10 @@ double momentumAboutCom(const engine::Model& m, const engine::Workspace& ws) {
 }  // namespace
 
 FreeFlightResult checkFreeFlight(const ubot::Robot& r, ubot::ControllerType c, const std::vector<double>& genes,
-                                 double dt, double seconds, const BulletSettings& bs, bool gravity) {
+                                 double dt, double seconds, const BulletSettings& bs, bool gravity,
+                                 bool fixed_base) {
   ubot::Robot free = r;
+  free.model.options.fixed_base = fixed_base;
   free.model.options.ground = false;
   if (!gravity) free.model.options.gravity = Vec3::Zero();
   free.model.box_pairs.clear();

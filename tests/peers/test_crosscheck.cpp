@@ -129,6 +129,18 @@ TEST(Crosscheck, Worm2ContactFreeAgreesAndConvergesAtFirstOrder) {
   }
 }
 
+// With the root held and no gravity, only the joint dynamics are left: the
+// two recursions coincide a step apart, so they agree to round-off (measured
+// 2.7e-15 rad on worm-8), while at equal steps they differ by h |qd|.
+TEST(Crosscheck, Worm4JointDynamicsWithTheRootHeldAgreeToRoundOff) {
+  const ubot::Robot r = ubot::buildWorm(module(), 4);
+  const std::vector<double> genes = peers::freeFlightGenes(ubot::ControllerType::TwoJointWave, r, 3);
+  const peers::FreeFlightResult a =
+      peers::checkFreeFlight(r, ubot::ControllerType::TwoJointWave, genes, 1e-3, 1.0, {}, false, true);
+  EXPECT_LE(a.shifted.joint, 1e-12);
+  EXPECT_GT(a.same_time.joint, 1e-4);  // the comparison is not vacuous: the joints move
+}
+
 // --- scenario 3, Bullet's side ------------------------------------------------
 
 // Bullet's rigid contacts with semi-implicit Euler have exact discrete answers:
