@@ -8,6 +8,10 @@ add_library(ubot_engine
   contact_ground.cpp
   contact_self.cpp
   box_box.cpp
+  lanes.cpp
+  block_workspace.cpp
+  block_dynamics.cpp
+  block_contacts.cpp
   step.cpp
 )
 target_include_directories(ubot_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -7,7 +7,7 @@
 
 #include "model.hpp"
 #include "robot_state.hpp"
-#include "workspace.hpp"
+#include "block_workspace.hpp"
 
 namespace engine {
 
@@ -18,6 +18,7 @@ class Soa {
   double& operator()(int row, int lane) { return data_[static_cast<std::size_t>(row) * lanes_ + lane]; }
   double operator()(int row, int lane) const { return data_[static_cast<std::size_t>(row) * lanes_ + lane]; }
   double* row(int r) { return data_.data() + static_cast<std::size_t>(r) * lanes_; }
+  const double* row(int r) const { return data_.data() + static_cast<std::size_t>(r) * lanes_; }
   int rows() const { return rows_; }
   void fill(double x) { std::fill(data_.begin(), data_.end(), x); }
 
@@ -48,9 +49,9 @@ struct BatchState {
   std::vector<long> failed_step;
   std::vector<double> contact_points;
   // Scratch for the step, one workspace per block of kLanesPerBlock lanes
-  // (blocks run in parallel); never resized after construction.
-  static constexpr int kLanesPerBlock = 4;
-  std::vector<Workspace> scratch;
+  // (one SIMD lane each; blocks run in parallel); never resized after construction.
+  static constexpr int kLanesPerBlock = lanes::kLaneWidth;
+  std::vector<BlockWorkspace> scratch;
 
   RobotState get(const Model& m, int lane) const;
   // Sets a lane's state and clears its contact state and failure.

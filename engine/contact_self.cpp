@@ -42,43 +42,46 @@ Vec3 frictionImpulse(const Model& m, const Workspace& ws, const Workspace::SelfP
 // among the pair's points. Joints only add effective mass, so the estimate
 // never overshoots; correctSelfContacts then tops it up from the actual
 // response of the whole robot (docs/engine.md).
-int applySelfContacts(const Model& m, Workspace& ws) {
+int addBoxPairContacts(const Model& m, Workspace& ws, int pair) {
   const ContactParams& cp = m.options.contact;
   const double h = m.options.dt;
-  ws.num_self_points = 0;
-  if (m.box_pairs.empty()) return 0;
+  const auto [ia, ib] = m.box_pairs[pair];
+  const Box& A = m.boxes[ia];
+  const Box& B = m.boxes[ib];
+  const double reach = A.half.norm() + B.half.norm();  // broad phase: bounding spheres
+  if ((ws.box_centre[ia] - ws.box_centre[ib]).squaredNorm() > reach * reach) return 0;
+  const BoxGeom ga{ws.R[A.body] * A.pose.R, ws.box_centre[ia], A.half};
+  const BoxGeom gb{ws.R[B.body] * B.pose.R, ws.box_centre[ib], B.half};
   BoxContact contacts[kMaxBoxContacts];
-  // Box centres once per box; orientations only for pairs that pass the
-  // broad phase (bounding spheres).
+  const int nc = collideBoxes(ga, gb, contacts);
+  int added = 0;
+  for (int k = 0; k < nc; ++k) {
+    const BoxContact& c = contacts[k];
+    Workspace::SelfPoint& p = ws.self_points[ws.num_self_points];
+    p.a = A.body;
+    p.b = B.body;
+    p.x = c.point;
+    p.n = c.normal;
+    p.target = std::min(c.depth / cp.self_time_constant, cp.self_max_speed);
+    p.inv_mass = nc * (inverseMassAlong(m, ws, p.a, p.x, p.n) + inverseMassAlong(m, ws, p.b, p.x, p.n));
+    const Vec3 vrel = pointVelocity(ws.v[p.b], p.x) - pointVelocity(ws.v[p.a], p.x);
+    p.impulse = std::max(0.0, (p.target - p.n.dot(vrel)) / p.inv_mass);
+    p.friction = frictionImpulse(m, ws, p, vrel, nc);
+    if (!(p.impulse > 0)) continue;  // separating fast enough: no contact
+    addImpulse(ws, p, p.impulse * p.n + p.friction, h);
+    ++ws.num_self_points;
+    ++added;
+  }
+  return added;
+}
+
+int applySelfContacts(const Model& m, Workspace& ws) {
+  ws.num_self_points = 0;
   for (int b = 0; b < m.numBoxes(); ++b) {
     const Box& box = m.boxes[b];
     ws.box_centre[b] = ws.R[box.body] * box.pose.p + ws.p[box.body];
   }
-  for (const auto& [ia, ib] : m.box_pairs) {
-    const Box& A = m.boxes[ia];
-    const Box& B = m.boxes[ib];
-    const double reach = A.half.norm() + B.half.norm();
-    if ((ws.box_centre[ia] - ws.box_centre[ib]).squaredNorm() > reach * reach) continue;
-    const BoxGeom ga{ws.R[A.body] * A.pose.R, ws.box_centre[ia], A.half};
-    const BoxGeom gb{ws.R[B.body] * B.pose.R, ws.box_centre[ib], B.half};
-    const int nc = collideBoxes(ga, gb, contacts);
-    for (int k = 0; k < nc; ++k) {
-      const BoxContact& c = contacts[k];
-      Workspace::SelfPoint& p = ws.self_points[ws.num_self_points];
-      p.a = A.body;
-      p.b = B.body;
-      p.x = c.point;
-      p.n = c.normal;
-      p.target = std::min(c.depth / cp.self_time_constant, cp.self_max_speed);
-      p.inv_mass = nc * (inverseMassAlong(m, ws, p.a, p.x, p.n) + inverseMassAlong(m, ws, p.b, p.x, p.n));
-      const Vec3 vrel = pointVelocity(ws.v[p.b], p.x) - pointVelocity(ws.v[p.a], p.x);
-      p.impulse = std::max(0.0, (p.target - p.n.dot(vrel)) / p.inv_mass);
-      p.friction = frictionImpulse(m, ws, p, vrel, nc);
-      if (!(p.impulse > 0)) continue;  // separating fast enough: no contact
-      addImpulse(ws, p, p.impulse * p.n + p.friction, h);
-      ++ws.num_self_points;
-    }
-  }
+  for (int k = 0; k < static_cast<int>(m.box_pairs.size()); ++k) addBoxPairContacts(m, ws, k);
   return ws.num_self_points;
 }
 

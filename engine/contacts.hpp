@@ -26,6 +26,9 @@ int finishGroundContacts(const Model& m, Workspace& ws, bool commit);
 // the two bodies were free, plus Coulomb friction, added to f_ext. Returns
 // the number of contact points (kept in ws.self_points).
 int applySelfContacts(const Model& m, Workspace& ws);
+// One pair of applySelfContacts (model.box_pairs[pair]), from the box centres
+// in ws.box_centre and the two bodies' R, p, v; appends its points.
+int addBoxPairContacts(const Model& m, Workspace& ws, int pair);
 
 // After an ABA: tops up the normal impulse of every point whose separation
 // speed falls short of its target in the robot's actual response. Returns

@@ -2,220 +2,201 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "actuation.hpp"
-#include "contacts.hpp"
-#include "dynamics.hpp"
-#include "kinematics.hpp"
+#include "block_contacts.hpp"
+#include "block_dynamics.hpp"
 
 namespace engine {
 
-Quat quatFromRotationVector(const Vec3& r) {
-  const double theta = r.norm();
-  const double half = 0.5 * theta;
-  // sin(theta/2)/theta, with its series near zero.
-  const double k = theta > 1e-6 ? std::sin(half) / theta : 0.5 - theta * theta / 48.0;
-  return Quat(std::cos(half), k * r.x(), k * r.y(), k * r.z());
-}
+using namespace lanes;
 
 namespace {
 
-// tau = given torque + servo + joint limit (with its implicit term).
-void jointTorques(const Model& m, Workspace& ws) {
+// exp of the rotation vector r as a unit quaternion, times q, normalized:
+// sin(theta/2)/theta with its series near zero.
+void rotateQuat(const V3& r, Lanes q[4]) {
+  const Lanes theta = stdx::sqrt(squaredNorm(r));
+  const Lanes half = 0.5 * theta;
+  const Mask big = theta > 1e-6;
+  const Lanes k = select(big, stdx::sin(half) / select(big, theta, Lanes(1.0)), 0.5 - theta * theta / 48.0);
+  const Lanes dw = stdx::cos(half), dx = k * r.e[0], dy = k * r.e[1], dz = k * r.e[2];
+  const Lanes w = dw * q[0] - dx * q[1] - dy * q[2] - dz * q[3];
+  const Lanes x = dw * q[1] + dx * q[0] + dy * q[3] - dz * q[2];
+  const Lanes y = dw * q[2] - dx * q[3] + dy * q[0] + dz * q[1];
+  const Lanes z = dw * q[3] + dx * q[2] - dy * q[1] + dz * q[0];
+  const Lanes inv = 1.0 / stdx::sqrt(w * w + x * x + y * y + z * z);
+  q[0] = w * inv;
+  q[1] = x * inv;
+  q[2] = y * inv;
+  q[3] = z * inv;
+}
+
+// Moves a row of the batch into lanes and back. The padding lanes of the last
+// block repeat its first lane; they are stepped and thrown away.
+Lanes load(const Soa& a, int row, int first, int count) {
+  Lanes x;
+  const double* p = a.row(row) + first;
+  if (count == kLaneWidth) {
+    x.copy_from(p, stdx::element_aligned);
+  } else {
+    for (int l = 0; l < kLaneWidth; ++l) x[l] = p[l < count ? l : 0];
+  }
+  return x;
+}
+void store(Soa& a, int row, int first, const bool keep[], const Lanes& x) {
+  double* p = a.row(row) + first;
+  for (int l = 0; l < kLaneWidth; ++l)
+    if (keep[l]) p[l] = x[l];
+}
+
+void gather(const Model& m, const BatchState& s, int first, int count, BlockWorkspace& w) {
+  for (int k = 0; k < 3; ++k) {
+    w.root_p.e[k] = load(s.root_p, k, first, count);
+    w.root_twist.e[k] = load(s.root_w, k, first, count);
+    w.root_twist.e[3 + k] = load(s.root_v, k, first, count);
+  }
+  for (int k = 0; k < 4; ++k) w.root_quat[k] = load(s.root_quat, k, first, count);
+  for (int k = 0; k < 6; ++k) w.momentum.e[k] = load(s.momentum, k, first, count);
+  w.momentum_valid = load(s.momentum_valid, 0, first, count) > 0.0;
   for (int j = 0; j < m.numJoints(); ++j) {
-    const ServoParams& sv = m.servo[j];
-    const double q = ws.q[j], qd = ws.qd[j];
-    ws.tau[j] = ws.torque_input[j];
-    if (sv.enabled) {
-      const double target = std::clamp(ws.target[j], m.q_min[j], m.q_max[j]);
-      ws.tau[j] += servoTorque(sv, target, q, qd);
-    }
-    ws.tau[j] += limitTorque(m.options, m.q_min[j], m.q_max[j], q, qd, ws.limit_force[j], ws.implicit[j]);
+    w.q[j] = load(s.q, j, first, count);
+    w.qd[j] = load(s.qd, j, first, count);
+    w.target[j] = load(s.target, j, first, count);
+    w.torque_input[j] = load(s.torque, j, first, count);
+  }
+  for (int r = 0; r < m.numGroundPoints(); ++r) {
+    for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = load(s.anchor, 3 * r + k, first, count);
+    w.ground_mode[r] = load(s.ground_mode, r, first, count);
+    w.ground_force[r] = load(s.ground_force, r, first, count);
   }
 }
 
-// Limits that were off but that the new velocity would carry the joint
-// through by the next position update: switched on for the second pass.
-int missedLimits(const Model& m, Workspace& ws) {
-  const double h = m.options.dt;
-  int missed = 0;
+void scatter(const Model& m, const BlockWorkspace& w, int first, const bool keep[], BatchState& s) {
+  for (int k = 0; k < 3; ++k) {
+    store(s.root_p, k, first, keep, w.root_p.e[k]);
+    store(s.root_w, k, first, keep, w.root_twist.e[k]);
+    store(s.root_v, k, first, keep, w.root_twist.e[3 + k]);
+  }
+  for (int k = 0; k < 4; ++k) store(s.root_quat, k, first, keep, w.root_quat[k]);
+  for (int k = 0; k < 6; ++k) store(s.momentum, k, first, keep, w.momentum.e[k]);
+  store(s.momentum_valid, 0, first, keep, maskToLanes(w.momentum_valid));
   for (int j = 0; j < m.numJoints(); ++j) {
-    if (ws.implicit[j] > 0) continue;
-    const double next = ws.q[j] + h * (ws.qd[j] + h * ws.qdd[j]);
-    const int force = next > m.q_max[j] ? 1 : (next < m.q_min[j] ? -1 : 0);
-    if (force != 0) {
-      ws.limit_force[j] = force;
-      ++missed;
-    }
+    store(s.q, j, first, keep, w.q[j]);
+    store(s.qd, j, first, keep, w.qd[j]);
   }
-  return missed;
-}
-
-// Moves the root twist so that the robot's spatial momentum equals ws.momentum:
-// the whole robot's inertia times the change of root twist is the momentum
-// missing (every body's velocity in L shifts by the same twist).
-void conserveMomentum(const Model& m, Workspace& ws) {
-  Mat6 inertia = Mat6::Zero();
-  Vec6 have = Vec6::Zero();
-  for (int i = 0; i < m.numBodies(); ++i) {
-    inertia += ws.I[i];
-    have += ws.I[i] * ws.v[i];
+  for (int r = 0; r < m.numGroundPoints(); ++r) {
+    for (int k = 0; k < 3; ++k) store(s.anchor, 3 * r + k, first, keep, w.anchor[r].e[k]);
+    store(s.ground_mode, r, first, keep, w.ground_mode[r]);
+    store(s.ground_force, r, first, keep, w.ground_force[r]);
   }
-  Vec6 want = ws.momentum;  // about W's origin -> about L's origin
-  want.head<3>() -= ws.origin.cross(want.tail<3>());
-  ws.root_twist += inertia.llt().solve(want - have);
 }
 
-// Total external spatial force (gravity and contacts) about W's origin.
-Vec6 externalForceW(const Model& m, const Workspace& ws) {
-  Vec6 f = Vec6::Zero();
-  for (int i = 0; i < m.numBodies(); ++i) f += ws.f_ext[i];
-  f.head<3>() += ws.origin.cross(f.tail<3>());
-  return f;
-}
-
-bool finiteAndBounded(const Vec3& w, const Vec3& v, const Workspace& ws, int nj, double max_speed) {
-  bool ok = w.allFinite() && v.allFinite() && w.norm() < max_speed && v.norm() < max_speed &&
-            ws.root_p.allFinite() && ws.root_quat.coeffs().allFinite();
-  for (int j = 0; j < nj; ++j) ok = ok && std::isfinite(ws.q[j]) && std::abs(ws.qd[j]) < max_speed;
+// A lane is healthy while everything is finite and no speed runs away.
+Mask healthy(const Model& m, const BlockWorkspace& w) {
+  const double vmax = m.options.max_speed;
+  const Lanes vmax2(vmax * vmax);
+  Mask ok = squaredNorm(ang(w.root_twist)) < vmax2 && squaredNorm(lin(w.root_twist)) < vmax2;
+  for (int k = 0; k < 3; ++k) ok = ok && stdx::isfinite(w.root_p.e[k]);
+  for (int k = 0; k < 4; ++k) ok = ok && stdx::isfinite(w.root_quat[k]);
+  for (int j = 0; j < m.numJoints(); ++j) ok = ok && stdx::isfinite(w.q[j]) && stdx::abs(w.qd[j]) < vmax;
   return ok;
 }
 
-}  // namespace
+void sumForces(const Model& m, BlockWorkspace& w, const std::vector<V6>& f_other) {
+  for (int i = 0; i < m.numBodies(); ++i)
+    w.f_ext[i] = m.options.ground ? f_other[i] + w.f_ground[i] : f_other[i];
+}
 
-bool stepLane(const Model& m, Workspace& ws, int& contacts) {
+// One step of the block's lanes, all in lockstep (docs/engine.md, "The step").
+void stepBlock(const Model& m, BatchState& s, int block) {
+  BlockWorkspace& w = s.scratch[block];
+  const int first = block * kLaneWidth, count = std::min(kLaneWidth, s.lanes - first);
+  bool live[kLaneWidth];
+  for (int l = 0; l < kLaneWidth; ++l) live[l] = l < count && !s.failed[first + l];
+  gather(m, s, first, count, w);
   const double h = m.options.dt;
   const bool floating = !m.options.fixed_base;
-  if (floating && !ws.momentum_valid) {  // a lane's first step: take the momentum from the state
-    computeKinematics(m, ws.root_p, ws.root_quat, ws.root_twist, ws);
-    ws.momentum = spatialMomentumW(m, ws);
+  std::vector<V6>& f_other = w.f_other;
+
+  if (floating && !stdx::all_of(w.momentum_valid)) {  // a lane's first step: momentum from the state
+    w.origin = w.root_p;
+    blockPositions(m, w);
+    blockVelocities(m, w);
+    const V6 h0 = blockMomentumW(m, w);
+    for (int k = 0; k < 6; ++k) w.momentum.e[k] = select(w.momentum_valid, w.momentum.e[k], h0.e[k]);
   }
   // Symplectic Euler, positions first: q1 = q0 + h qd0, then qd1 = qd0 + h qdd(q1, qd0).
   // The root twist is (w; v_O), O the root origin, so v_O is the origin's velocity.
-  ws.root_p += h * lin(ws.root_twist);
-  ws.root_quat = (quatFromRotationVector(h * ang(ws.root_twist)) * ws.root_quat).normalized();
-  for (int j = 0; j < m.numJoints(); ++j) ws.q[j] += h * ws.qd[j];
-  computePositions(m, ws.root_p, ws.root_quat, ws);
-  computeVelocities(m, ws.root_twist, ws);
+  w.root_p = w.root_p + Lanes(h) * lin(w.root_twist);
+  rotateQuat(Lanes(h) * ang(w.root_twist), w.root_quat);
+  for (int j = 0; j < m.numJoints(); ++j) w.q[j] += h * w.qd[j];
+  blockPositions(m, w);
+  blockVelocities(m, w);
 
-  applyGravity(m, ws);
-  contacts = applySelfContacts(m, ws);
-  for (int j = 0; j < m.numJoints(); ++j) ws.limit_force[j] = 0;
-  jointTorques(m, ws);
-  ws.root_force.setZero();
-  if (m.options.ground) {
-    contacts += applyGroundContacts(m, ws);
-    for (int i = 0; i < m.numBodies(); ++i) ws.f_ext[i] += ws.f_ground[i];
-  }
-  articulatedBodyForward(m, ws);
-  // More passes where the last got a contact or limit state wrong: a vertex
+  blockGravity(m, w, f_other);
+  blockSelfContacts(m, w, live, f_other);
+  for (int j = 0; j < m.numJoints(); ++j) w.limit_force[j] = 0.0;
+  blockJointTorques(m, w);
+  Lanes ground_points(0.0);
+  if (m.options.ground) blockGroundContacts(m, w, ground_points);
+  sumForces(m, w, f_other);
+  articulatedBodyForward(m, w);
+  // More passes while some lane got a contact or limit state wrong: a vertex
   // that stuck but needed more friction than the cone allows slides, a limit
-  // that the new velocity would cross is switched on, and a box-box point
-  // short of its separation speed gets more impulse. kMaxPasses bounds the
-  // work.
+  // the new velocity would cross is switched on, a box-box point short of its
+  // separation speed gets more impulse. A lane with nothing to correct gets
+  // the same bits from a pass again (same inputs), so its result does not
+  // depend on its neighbours. kMaxPasses bounds the work.
   constexpr int kMaxPasses = 4;
   for (int pass = 1; pass < kMaxPasses; ++pass) {
-    const int slips = m.options.ground ? finishGroundContacts(m, ws, false) : 0;
-    const int limits = missedLimits(m, ws);
-    const int pushes = correctSelfContacts(m, ws);
-    if (slips == 0 && limits == 0 && pushes == 0) break;
-    if (slips > 0) {
-      for (int i = 0; i < m.numBodies(); ++i) ws.f_ext[i] -= ws.f_ground[i];
-      applyGroundContacts(m, ws);
-      for (int i = 0; i < m.numBodies(); ++i) ws.f_ext[i] += ws.f_ground[i];
+    const Mask slips = m.options.ground ? blockFinishGroundContacts(m, w, false) : Mask(false);
+    const Mask limits = blockMissedLimits(m, w);
+    const Mask pushes = blockCorrectSelfContacts(m, w, live, f_other);
+    if (stdx::none_of(slips || limits || pushes)) break;
+    if (stdx::any_of(slips)) {
+      Lanes unused(0.0);
+      blockGroundContacts(m, w, unused);
     }
-    if (limits > 0) jointTorques(m, ws);
-    articulatedBodyForward(m, ws);
+    if (stdx::any_of(limits)) blockJointTorques(m, w);
+    sumForces(m, w, f_other);
+    articulatedBodyForward(m, w);
   }
-  if (m.options.ground) finishGroundContacts(m, ws, true);
+  if (m.options.ground) blockFinishGroundContacts(m, w, true);
 
   // Velocities. The root origin's classical acceleration is a_O + w x v_O.
-  const Vec3 w = ang(ws.root_twist), v = lin(ws.root_twist);
-  ws.root_twist = spatial(w + h * ang(ws.a[0]), v + h * (lin(ws.a[0]) + w.cross(v)));
-  for (int j = 0; j < m.numJoints(); ++j) ws.qd[j] += h * ws.qdd[j];
+  const V3 om = ang(w.root_twist), vo = lin(w.root_twist);
+  w.root_twist = spatial(om + Lanes(h) * ang(w.a[0]), vo + Lanes(h) * (lin(w.a[0]) + cross(om, vo)));
+  for (int j = 0; j < m.numJoints(); ++j) w.qd[j] += h * w.qdd[j];
   if (floating) {
     // dH/dt = external force, with the implicit part of the contact forces:
     // the momentum the new velocities must carry.
-    for (int i = 0; i < m.numBodies(); ++i) ws.f_ext[i] -= ws.implicit_body[i] * ws.a[i];
-    ws.momentum += h * externalForceW(m, ws);
-    computeVelocities(m, ws.root_twist, ws);
-    conserveMomentum(m, ws);
+    for (int i = 0; i < m.numBodies(); ++i) w.f_ext[i] -= mul(w.implicit_body[i], w.a[i]);
+    w.momentum += Lanes(h) * blockExternalForceW(m, w);
+    blockVelocities(m, w);
+    blockConserveMomentum(m, w);
   }
-  ws.momentum_valid = floating;
-  return finiteAndBounded(ang(ws.root_twist), lin(ws.root_twist), ws, m.numJoints(), m.options.max_speed);
-}
+  w.momentum_valid = Mask(floating);
 
-namespace {
-
-// Lane l of the batch into the workspace, and back.
-void gatherLane(const Model& m, const BatchState& s, int l, Workspace& ws) {
-  const int nj = m.numJoints(), ngp = m.numGroundPoints();
-  ws.root_p = Vec3(s.root_p(0, l), s.root_p(1, l), s.root_p(2, l));
-  ws.root_quat = Quat(s.root_quat(0, l), s.root_quat(1, l), s.root_quat(2, l), s.root_quat(3, l));
-  ws.root_twist << s.root_w(0, l), s.root_w(1, l), s.root_w(2, l), s.root_v(0, l), s.root_v(1, l), s.root_v(2, l);
-  for (int k = 0; k < 6; ++k) ws.momentum[k] = s.momentum(k, l);
-  ws.momentum_valid = s.momentum_valid(0, l) > 0;
-  for (int j = 0; j < nj; ++j) {
-    ws.q[j] = s.q(j, l);
-    ws.qd[j] = s.qd(j, l);
-    ws.target[j] = s.target(j, l);
-    ws.torque_input[j] = s.torque(j, l);
-  }
-  for (int r = 0; r < 3 * ngp; ++r) ws.anchor[r] = s.anchor(r, l);
-  for (int r = 0; r < ngp; ++r) {
-    ws.ground_mode[r] = s.ground_mode(r, l);
-    ws.ground_force[r] = s.ground_force(r, l);
-  }
-}
-
-void scatterLane(const Model& m, const Workspace& ws, int l, BatchState& s) {
-  const int nj = m.numJoints(), ngp = m.numGroundPoints();
-  for (int k = 0; k < 3; ++k) {
-    s.root_p(k, l) = ws.root_p[k];
-    s.root_w(k, l) = ws.root_twist[k];
-    s.root_v(k, l) = ws.root_twist[3 + k];
-  }
-  s.root_quat(0, l) = ws.root_quat.w();
-  s.root_quat(1, l) = ws.root_quat.x();
-  s.root_quat(2, l) = ws.root_quat.y();
-  s.root_quat(3, l) = ws.root_quat.z();
-  for (int k = 0; k < 6; ++k) s.momentum(k, l) = ws.momentum[k];
-  s.momentum_valid(0, l) = ws.momentum_valid ? 1.0 : 0.0;
-  for (int j = 0; j < nj; ++j) {
-    s.q(j, l) = ws.q[j];
-    s.qd(j, l) = ws.qd[j];
-  }
-  for (int r = 0; r < 3 * ngp; ++r) s.anchor(r, l) = ws.anchor[r];
-  for (int r = 0; r < ngp; ++r) {
-    s.ground_mode(r, l) = ws.ground_mode[r];
-    s.ground_force(r, l) = ws.ground_force[r];
-  }
-}
-
-// The lanes of one block, with the block's own workspace.
-void stepBlock(const Model& m, BatchState& s, int block) {
-  Workspace& ws = s.scratch[block];
-  const int end = std::min(s.lanes, (block + 1) * BatchState::kLanesPerBlock);
-  for (int l = block * BatchState::kLanesPerBlock; l < end; ++l) {
-    if (s.failed[l]) continue;  // frozen at its last good state
-    gatherLane(m, s, l, ws);
-    int contacts = 0;
-    if (!stepLane(m, ws, contacts)) {
-      s.failed[l] = 1;
-      s.failed_step[l] = s.steps;
+  const Mask ok = healthy(m, w);
+  bool keep[kLaneWidth];
+  for (int l = 0; l < kLaneWidth; ++l) {
+    keep[l] = live[l] && ok[l];
+    if (!live[l]) continue;
+    if (!ok[l]) {  // frozen at its last good state
+      s.failed[first + l] = 1;
+      s.failed_step[first + l] = s.steps;
       continue;
     }
-    s.contact_points[l] += contacts;
-    scatterLane(m, ws, l, s);
+    s.contact_points[first + l] += ground_points[l] + w.contacts[l];
   }
+  scatter(m, w, first, keep, s);
 }
 
 }  // namespace
 
-// Blocks of lanes in parallel (oneTBB); lanes share nothing, so the result is
+// Blocks of lanes in parallel (oneTBB); blocks share nothing, so the result is
 // the same bits whatever the thread count or the block a lane falls in.
 void step(const Model& m, BatchState& s) {
   const int blocks = static_cast<int>(s.scratch.size());

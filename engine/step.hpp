@@ -11,13 +11,4 @@ namespace engine {
 // tbb::global_control); results do not depend on the thread count.
 void step(const Model& m, BatchState& s);
 
-// One lane's step on its state unpacked in ws (root state, q, qd, targets,
-// torques, contact state, momentum): what step() runs per lane. Returns false
-// when the lane diverged; ws then holds rejected values. `contacts` receives
-// the number of ground + self contact points.
-bool stepLane(const Model& m, Workspace& ws, int& contacts);
-
-// exp of a rotation vector as a unit quaternion.
-Quat quatFromRotationVector(const Vec3& r);
-
 }  // namespace engine

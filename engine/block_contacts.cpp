@@ -1,0 +1,237 @@
+#include "block_contacts.hpp"
+
+#include <cmath>
+
+#include "contacts.hpp"
+
+namespace engine {
+
+using namespace lanes;
+
+namespace {
+
+constexpr double kFree = 0, kSliding = 1, kSticking = 2;
+
+V3 tangential(const Vec3& n, const V3& x) { return x - dot(n, x) * broadcast(n); }
+Lanes norm(const V3& a) { return stdx::sqrt(squaredNorm(a)); }
+
+// C += G P G^T with G = [skew(x); 1] and P = a n n^T + b (1 - n n^T).
+void addPointImplicit(M6& C, const V3& x, const Vec3& n, const Lanes& a, const Lanes& b) {
+  Lanes P[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) P[i][j] = (a - b) * (n[i] * n[j]) + (i == j ? b : Lanes(0.0));
+  const Lanes zero(0.0);
+  const Lanes X[3][3] = {{zero, -x.e[2], x.e[1]}, {x.e[2], zero, -x.e[0]}, {-x.e[1], x.e[0], zero}};
+  Lanes XP[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) XP[i][j] = X[i][0] * P[0][j] + X[i][1] * P[1][j] + X[i][2] * P[2][j];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      C(i, j) += XP[i][0] * X[j][0] + XP[i][1] * X[j][1] + XP[i][2] * X[j][2];
+      C(i, 3 + j) += XP[i][j];
+      C(3 + i, j) += XP[j][i];
+      C(3 + i, 3 + j) += P[i][j];
+    }
+}
+
+void clearPoint(BlockWorkspace::GroundPoint& gp) {
+  gp.touching = Mask(false);
+  gp.sticking = Mask(false);
+  gp.must_slide = Mask(false);
+  gp.fn = 0.0;
+  gp.ft = zero3();
+}
+
+}  // namespace
+
+void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count) {
+  const Options& o = m.options;
+  const ContactParams& cp = o.contact;
+  const double h = o.dt;
+  const Vec3 n = o.ground_normal;
+  const V3 nb = broadcast(n);
+  const double imp_n = h * cp.damping + h * h * cp.stiffness;
+  const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
+  for (int i = 0; i < m.numBodies(); ++i) {
+    w.f_ground[i] = zero6();
+    setZero(w.implicit_body[i]);
+  }
+  for (int b = 0; b < m.numBoxes(); ++b) {
+    const Box& box = m.boxes[b];
+    const int i = box.body;
+    const V3 centre = mul(w.R[i], box.pose.p) + w.p[i];
+    // A vertex touches only if depth - h vn > 0. |vn| is at most the box's
+    // fastest point: skip a box none of whose vertices can reach the ground
+    // in any lane, then each such vertex (kMargin: conservative under rounding).
+    constexpr double kMargin = 1e-9;
+    const double radius = box.half.norm();
+    const Lanes reach = h * (norm(pointVelocity(w.v[i], centre)) + norm(ang(w.v[i])) * radius) + kMargin;
+    const Lanes centre_depth = o.ground_offset - dot(n, centre + w.origin);
+    if (stdx::all_of(centre_depth + radius + reach < 0.0)) {
+      for (int k = 0; k < 8; ++k) clearPoint(w.ground_points[8 * b + k]);
+      continue;
+    }
+    const M3 R = mul(w.R[i], box.pose.R);
+    const V3 rise = {{box.half.x() * (R(0, 0) * n.x() + R(1, 0) * n.y() + R(2, 0) * n.z()),
+                      box.half.y() * (R(0, 1) * n.x() + R(1, 1) * n.y() + R(2, 1) * n.z()),
+                      box.half.z() * (R(0, 2) * n.x() + R(1, 2) * n.y() + R(2, 2) * n.z())}};
+    for (int k = 0; k < 8; ++k) {
+      const int slot = 8 * b + k;
+      BlockWorkspace::GroundPoint& gp = w.ground_points[slot];
+      const double sx = (k & 1) ? 1.0 : -1.0, sy = (k & 2) ? 1.0 : -1.0, sz = (k & 4) ? 1.0 : -1.0;
+      const Lanes rough_depth = centre_depth - sx * rise.e[0] - sy * rise.e[1] - sz * rise.e[2];
+      if (stdx::all_of(rough_depth + reach < 0.0)) {
+        clearPoint(gp);
+        continue;
+      }
+      const V3 x = centre + mul(R, Vec3(sx * box.half.x(), sy * box.half.y(), sz * box.half.z()));  // in L
+      const V3 xw = x + w.origin;
+      const Lanes depth = o.ground_offset - dot(n, xw);
+      const V3 vel = pointVelocity(w.v[i], x);
+      const Lanes vn = dot(n, vel);
+      const V3 vt = tangential(n, vel);
+      const V3 on_plane = xw + depth * nb;
+      // Normal: spring-damper on the depth predicted for the end of the step,
+      // pushing only (speculative: a fast vertex is caught before it goes in).
+      const Lanes predicted = depth - h * vn;
+      const Lanes fn = cp.stiffness * predicted - cp.damping * vn;
+      const Mask touching = predicted > 0.0 && fn > 0.0;
+      const Lanes& was = w.ground_mode[slot];
+      // A landing vertex slides (no normal force known yet); a sliding one
+      // sticks when it has (nearly) stopped or its slip reversed against the
+      // last friction force (anchor - on_plane).
+      const V3 last_friction = tangential(n, w.anchor[slot] - on_plane);
+      const Mask stops = norm(vt) < cp.stick_speed || dot(vt, last_friction) > 0.0;
+      const Mask lands_stuck = touching && was == kSliding && stops;
+      const V3 anchor = select(lands_stuck, on_plane, w.anchor[slot]);
+      const Mask sticking = ((touching && was == kSticking) || lands_stuck) && !gp.must_slide;
+      const V3 ft_stick = -cp.tangent_stiffness * tangential(n, on_plane - anchor) -
+                          Lanes(cp.tangent_damping + h * cp.tangent_stiffness) * vt;
+      // Sliding: Coulomb against the slip with the last step's normal force
+      // (capped by this step's explicit one as the vertex lifts off).
+      const Lanes limit = cp.ground_friction * stdx::min(w.ground_force[slot], fn);
+      const Lanes speed = norm(vt);
+      const Mask moving = touching && speed > 0.0;
+      const V3 ft_slide = select(moving, (-limit / select(moving, speed, Lanes(1.0))) * vt, zero3());
+      const V3 ft = select(sticking, ft_stick, select(touching, ft_slide, zero3()));
+      gp.touching = touching;
+      gp.sticking = sticking;
+      gp.x = x;
+      gp.on_plane = on_plane;
+      gp.anchor = anchor;
+      gp.fn = onlyWhere(touching, fn);
+      gp.ft = ft;
+      if (stdx::none_of(touching)) continue;
+      count += maskToLanes(touching);
+      const V6 f = pointForce(x, gp.fn * nb + ft);
+      for (int e = 0; e < 6; ++e) w.f_ground[i].e[e] += onlyWhere(touching, f.e[e]);
+      addPointImplicit(w.implicit_body[i], x, n, onlyWhere(touching, Lanes(imp_n)), onlyWhere(sticking, Lanes(imp_t)));
+    }
+  }
+}
+
+Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
+  const Options& o = m.options;
+  const ContactParams& cp = o.contact;
+  const double h = o.dt;
+  const Vec3 n = o.ground_normal;
+  const double imp_n = h * cp.damping + h * h * cp.stiffness;
+  const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
+  Mask violations(false);
+  for (int b = 0; b < m.numBoxes(); ++b) {
+    const int i = m.boxes[b].body;
+    for (int k = 0; k < 8; ++k) {
+      const int slot = 8 * b + k;
+      BlockWorkspace::GroundPoint& gp = w.ground_points[slot];
+      if (stdx::none_of(gp.touching)) {  // free everywhere: its anchor is never read
+        if (commit) {
+          w.ground_mode[slot] = kFree;
+          w.ground_force[slot] = 0.0;
+          gp.must_slide = Mask(false);
+        }
+        continue;
+      }
+      // The point's share of the body's spatial acceleration gives the
+      // implicit part of its forces.
+      const V3 acc = pointVelocity(w.a[i], gp.x);
+      const Lanes fn = onlyWhere(gp.touching, stdx::max(Lanes(0.0), gp.fn - imp_n * dot(n, acc)));
+      V3 ft = select(gp.sticking, gp.ft - imp_t * tangential(n, acc), gp.ft);
+      const Lanes limit = cp.ground_friction * fn;
+      const Lanes size = norm(ft);
+      // Static friction exceeded: slide, with the force on the cone.
+      const Mask beyond = gp.sticking && size > limit;
+      violations = violations || beyond;
+      gp.must_slide = gp.must_slide || beyond;
+      ft = select(beyond, (limit / select(beyond, size, Lanes(1.0))) * ft, ft);
+      const Mask sticks = gp.sticking && !beyond;
+      if (!commit) continue;
+      // A sliding anchor remembers the friction's direction.
+      const V3 anchor = select(sticks, gp.anchor, gp.on_plane + (1.0 / cp.tangent_stiffness) * ft);
+      w.anchor[slot] = select(gp.touching, anchor, w.anchor[slot]);
+      w.ground_mode[slot] = select(sticks, Lanes(kSticking), onlyWhere(gp.touching, Lanes(kSliding)));
+      w.ground_force[slot] = fn;
+      gp.must_slide = Mask(false);
+    }
+  }
+  return violations;
+}
+
+void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<V6>& f_other) {
+  for (int l = 0; l < kLaneWidth; ++l) {
+    w.contacts[l] = 0;
+    w.lane[l].num_self_points = 0;
+  }
+  if (m.box_pairs.empty()) return;
+  for (int b = 0; b < m.numBoxes(); ++b) {
+    const Box& box = m.boxes[b];
+    w.box_centre[b] = mul(w.R[box.body], box.pose.p) + w.p[box.body];
+  }
+  bool touched[kLaneWidth] = {};
+  for (int k = 0; k < static_cast<int>(m.box_pairs.size()); ++k) {
+    const auto [ia, ib] = m.box_pairs[k];
+    const double reach = m.boxes[ia].half.norm() + m.boxes[ib].half.norm();
+    const Mask near = squaredNorm(w.box_centre[ia] - w.box_centre[ib]) <= reach * reach;
+    if (stdx::none_of(near)) continue;
+    for (int l = 0; l < kLaneWidth; ++l) {
+      if (!near[l] || !live[l]) continue;
+      Workspace& ws = w.lane[l];
+      if (!touched[l]) {  // the lane's forces from box-box contacts, from zero
+        for (Vec6& f : ws.f_ext) f.setZero();
+        touched[l] = true;
+      }
+      for (int body : {m.boxes[ia].body, m.boxes[ib].body}) {
+        ws.R[body] = lane(w.R[body], l);
+        ws.p[body] = lane(w.p[body], l);
+        ws.v[body] = lane(w.v[body], l);
+      }
+      ws.box_centre[ia] = lane(w.box_centre[ia], l);
+      ws.box_centre[ib] = lane(w.box_centre[ib], l);
+      w.contacts[l] += addBoxPairContacts(m, ws, k);
+    }
+  }
+  for (int l = 0; l < kLaneWidth; ++l) {
+    if (w.contacts[l] == 0) continue;
+    for (int i = 0; i < m.numBodies(); ++i)
+      for (int e = 0; e < 6; ++e) f_other[i].e[e][l] += w.lane[l].f_ext[i][e];
+  }
+}
+
+Mask blockCorrectSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<V6>& f_other) {
+  Mask corrected(false);
+  for (int l = 0; l < kLaneWidth; ++l) {
+    Workspace& ws = w.lane[l];
+    if (!live[l] || ws.num_self_points == 0) continue;
+    for (int i = 0; i < m.numBodies(); ++i) {
+      ws.v[i] = lane(w.v[i], l);
+      ws.a[i] = lane(w.a[i], l);
+      ws.f_ext[i].setZero();
+    }
+    if (correctSelfContacts(m, ws) == 0) continue;
+    corrected[l] = true;
+    for (int i = 0; i < m.numBodies(); ++i)
+      for (int e = 0; e < 6; ++e) f_other[i].e[e][l] += ws.f_ext[i][e];
+  }
+  return corrected;
+}
+
+}  // namespace engine

@@ -1,0 +1,27 @@
+#pragma once
+// Contacts of a block's step (docs/engine.md, "Contacts"): the ground laws of
+// contacts.hpp on every box vertex of every lane at once, and the sparse
+// box-box contacts lane by lane.
+#include "block_workspace.hpp"
+
+namespace engine {
+
+// Writes w.f_ground, w.implicit_body and w.ground_points from the persistent
+// contact state; adds to count the vertices pressing on the ground, per lane.
+void blockGroundContacts(const Model& m, BlockWorkspace& w, lanes::Lanes& count);
+
+// After an ABA: the vertices' actual forces; sticking vertices beyond the
+// friction cone are marked must_slide (the returned lanes had one). With
+// commit, writes the persistent state the next step starts from.
+lanes::Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit);
+
+// Box-box contacts of the lanes in `live`, added to f_other; their number per
+// lane into w.contacts.
+void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<lanes::V6>& f_other);
+
+// After an ABA: tops up short box-box impulses (into f_other). Returns the
+// lanes that needed it.
+lanes::Mask blockCorrectSelfContacts(const Model& m, BlockWorkspace& w, const bool live[],
+                                     std::vector<lanes::V6>& f_other);
+
+}  // namespace engine
