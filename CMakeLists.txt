@@ -8,12 +8,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(UBOT_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+# The step's SIMD lanes follow the instruction set (docs/performance.md):
+# -march=native gives AVX-512 or AVX2 where the machine has them. Turn it off
+# for a binary that must run on other CPUs.
+option(UBOT_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+set(UBOT_LANES 0 CACHE STRING "Robots per SIMD block (0: one native register, at least 4)")
 option(UBOT_LONG_TESTS "Register the long-running tests with ctest" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(UBOT_NATIVE)
   add_compile_options(-march=native)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12's own avx512*intrin.h trip -W(maybe-)uninitialized once inlined
+    # (its _mm512_undefined_* idiom); nothing in our code.
+    add_compile_options(-Wno-uninitialized -Wno-maybe-uninitialized)
+  endif()
+endif()
+if(NOT UBOT_LANES EQUAL 0)
+  add_compile_definitions(UBOT_LANES=${UBOT_LANES})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

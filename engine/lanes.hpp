@@ -13,9 +13,15 @@ namespace engine::lanes {
 
 namespace stdx = std::experimental;
 
-// At least 4 lanes (two SSE registers without -march); 8 with AVX-512.
+// Robots per block: UBOT_LANES if set (CMake -DUBOT_LANES=N), else one
+// native register of doubles but at least 4 (two SSE registers without
+// -march; 4 with AVX2, 8 with AVX-512).
+#if defined(UBOT_LANES) && UBOT_LANES > 0
+inline constexpr int kLaneWidth = UBOT_LANES;
+#else
 inline constexpr int kLaneWidth =
     static_cast<int>(stdx::native_simd<double>::size()) < 4 ? 4 : static_cast<int>(stdx::native_simd<double>::size());
+#endif
 using Lanes = stdx::fixed_size_simd<double, kLaneWidth>;
 using Mask = Lanes::mask_type;
 

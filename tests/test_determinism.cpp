@@ -45,7 +45,7 @@ bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-TEST(Determinism, OneOrTwoThreadsAndAnyBatchGiveTheSameBits) {
+TEST(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {
   const ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
   const int per_lane = r.model.numJoints() + 7, steps = 1500;
   std::vector<int> nine{0, 1, 2, 3, 4, 5, 6, 7, 8};  // three blocks of lanes
@@ -64,6 +64,12 @@ TEST(Determinism, OneOrTwoThreadsAndAnyBatchGiveTheSameBits) {
   EXPECT_TRUE(sameBits(lane(two_threads, 5, per_lane), alone)) << "lane 5 of 9 vs alone";
   const std::vector<double> mixed = run(r, {5, 8, 2}, steps);
   EXPECT_TRUE(sameBits(lane(mixed, 0, per_lane), alone)) << "lane 0 of another batch vs alone";
+  // Robot 5 as lane 37 of 64 (the lanes of other blocks, a full batch).
+  std::vector<int> many(64);
+  for (int l = 0; l < 64; ++l) many[l] = (l * 7) % 11;
+  many[37] = 5;
+  const std::vector<double> wide = run(r, many, steps);
+  EXPECT_TRUE(sameBits(lane(wide, 37, per_lane), alone)) << "lane 37 of 64 vs alone";
   // And the lanes really differ: the test would notice a mix-up.
   EXPECT_FALSE(sameBits(lane(two_threads, 4, per_lane), alone));
 }
