@@ -5,7 +5,6 @@ add_library(ubot_engine
   kinematics.cpp
   articulated_body.cpp
   reference_dynamics.cpp
-  contact_ground.cpp
   contact_self.cpp
   box_box.cpp
   lanes.cpp

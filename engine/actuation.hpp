@@ -1,19 +1,30 @@
 #pragma once
-// Joint torques: the servo law of the spec and the joint-limit spring.
+// Joint torques: the servo law of the spec and the joint-limit spring. Written
+// once for a double (one robot: tests, the peers) and for SIMD lanes (the
+// step's blocks): T is double or lanes::Lanes, and every choice is a select.
 #include <algorithm>
 
+#include "lanes.hpp"
 #include "model.hpp"
 
 namespace engine {
 
+inline double selectValue(bool m, double a, double b) { return m ? a : b; }
+inline lanes::Lanes selectValue(const lanes::Mask& m, const lanes::Lanes& a, const lanes::Lanes& b) {
+  return lanes::select(m, a, b);
+}
+
 // PD on the target, clamped by the motor's torque-speed envelope:
 //   U(qd) = +ts * clamp(1 - qd/w0, 0, 1),  L(qd) = -ts * clamp(1 + qd/w0, 0, 1).
-inline double servoTorque(const ServoParams& s, double target, double q, double qd) {
-  const double pd = s.kp * (target - q) - s.kd * qd;
-  const double r = qd / s.no_load_speed;  // 0 when w0 is infinite
-  const double upper = s.stall_torque * std::clamp(1.0 - r, 0.0, 1.0);
-  const double lower = -s.stall_torque * std::clamp(1.0 + r, 0.0, 1.0);
-  return std::clamp(pd, lower, upper);
+template <class T>
+T servoTorque(const ServoParams& s, const T& target, const T& q, const T& qd) {
+  using std::max;
+  using std::min;
+  const T pd = s.kp * (target - q) - s.kd * qd;
+  const T r = qd / s.no_load_speed;  // 0 when w0 is infinite
+  const T upper = s.stall_torque * min(max(1.0 - r, T(0.0)), T(1.0));
+  const T lower = -s.stall_torque * min(max(1.0 + r, T(0.0)), T(1.0));
+  return min(max(pd, lower), upper);  // lower <= 0 <= upper
 }
 
 // Joint limit as a one-sided spring-damper integrated implicitly (backward
@@ -23,20 +34,21 @@ inline double servoTorque(const ServoParams& s, double target, double q, double 
 // prediction with the step's old velocity stayed inside: the step's second
 // pass, when the new velocity would carry the joint through the limit. Then
 // only the damper acts until the joint is actually beyond.
-inline double limitTorque(const Options& o, double q_min, double q_max, double q, double qd, int force,
-                          double& implicit) {
+template <class T>
+T limitTorque(const Options& o, double q_min, double q_max, const T& q, const T& qd, const T& force, T& implicit) {
+  using std::max;
   const double h = o.dt, k = o.limit_stiffness;
   // Active when the position predicted for the end of the step is beyond the
   // limit, so a fast joint is caught before it crosses (a speculative limit).
-  const double over = q + h * qd - q_max, under = q_min - q - h * qd;
-  const double t_hi = -k * std::max(over, 0.0) - o.limit_damping * qd;  // above q_max
-  const double t_lo = k * std::max(under, 0.0) - o.limit_damping * qd;   // below q_min
+  const T over = q + h * qd - q_max, under = q_min - q - h * qd;
+  const T t_hi = -k * max(over, T(0.0)) - o.limit_damping * qd;  // above q_max
+  const T t_lo = k * max(under, T(0.0)) - o.limit_damping * qd;   // below q_min
   // While beyond, the damper also resists the way back out: the violation
   // then decays at the rate k / c with no release jolt (docs/engine.md).
-  const bool hi = over > 0 || force > 0;
-  const bool lo = under > 0 || force < 0;
-  implicit = (hi || lo) ? o.limit_damping * h + k * h * h : 0.0;
-  return hi ? t_hi : (lo ? t_lo : 0.0);
+  const auto hi = over > 0.0 || force > 0.0;
+  const auto lo = under > 0.0 || force < 0.0;
+  implicit = selectValue(hi || lo, o.limit_damping * h + k * h * h, T(0.0));
+  return selectValue(hi, t_hi, selectValue(lo, t_lo, T(0.0)));
 }
 
 }  // namespace engine

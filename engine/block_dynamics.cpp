@@ -1,5 +1,7 @@
 #include "block_dynamics.hpp"
 
+#include "actuation.hpp"
+
 namespace engine {
 
 using namespace lanes;
@@ -94,28 +96,13 @@ void blockGravity(const Model& m, BlockWorkspace& w, std::vector<V6>& f_other) {
 }
 
 void blockJointTorques(const Model& m, BlockWorkspace& w) {
-  const Options& o = m.options;
-  const double h = o.dt, k = o.limit_stiffness, cd = o.limit_damping;
   for (int j = 0; j < m.numJoints(); ++j) {
-    const Lanes &q = w.q[j], &qd = w.qd[j];
     Lanes tau = w.torque_input[j];
-    const ServoParams& sv = m.servo[j];
-    if (sv.enabled) {  // PD on the target, clamped by the torque-speed envelope (actuation.hpp)
+    if (m.servo[j].enabled) {
       const Lanes target = stdx::min(stdx::max(w.target[j], Lanes(m.q_min[j])), Lanes(m.q_max[j]));
-      const Lanes pd = sv.kp * (target - q) - sv.kd * qd;
-      const Lanes r = qd / sv.no_load_speed;
-      const Lanes upper = sv.stall_torque * stdx::min(stdx::max(1.0 - r, Lanes(0.0)), Lanes(1.0));
-      const Lanes lower = -sv.stall_torque * stdx::min(stdx::max(1.0 + r, Lanes(0.0)), Lanes(1.0));
-      tau += stdx::min(stdx::max(pd, lower), upper);
+      tau += servoTorque(m.servo[j], target, w.q[j], w.qd[j]);
     }
-    // The speculative implicit limit of actuation.hpp's limitTorque.
-    const Lanes over = q + h * qd - m.q_max[j], under = m.q_min[j] - q - h * qd;
-    const Lanes t_hi = -k * stdx::max(over, Lanes(0.0)) - cd * qd;
-    const Lanes t_lo = k * stdx::max(under, Lanes(0.0)) - cd * qd;
-    const Mask hi = over > 0.0 || w.limit_force[j] > 0.0;
-    const Mask lo = under > 0.0 || w.limit_force[j] < 0.0;
-    w.implicit[j] = onlyWhere(hi || lo, Lanes(cd * h + k * h * h));
-    w.tau[j] = tau + select(hi, t_hi, onlyWhere(lo, t_lo));
+    w.tau[j] = tau + limitTorque(m.options, m.q_min[j], m.q_max[j], w.q[j], w.qd[j], w.limit_force[j], w.implicit[j]);
   }
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// Every intermediate of one lane's step, sized once from the model so that a
-// step never allocates. All spatial quantities are in frame L (world-aligned,
-// origin at the root origin; docs/engine.md).
+// One robot's kinematics and dynamics intermediates, sized once from the
+// model: for the scalar functions (kinematics.hpp, dynamics.hpp: COG,
+// energies, reference dynamics) and a block lane's box-box contacts. The
+// step's own scratch is BlockWorkspace. All spatial quantities are in frame L
+// (world-aligned, origin at the root origin; docs/engine.md).
 #include <vector>
 
 #include "model.hpp"
@@ -14,10 +16,7 @@ struct Workspace {
         I(m.numBodies()), IA(m.numBodies()), pA(m.numBodies()), U(m.numBodies()),
         a(m.numBodies()), f_ext(m.numBodies()), D(m.numBodies()), u(m.numBodies()),
         S(m.numJoints()), q(m.numJoints()), qd(m.numJoints()), qdd(m.numJoints()),
-        tau(m.numJoints()), implicit(m.numJoints()), target(m.numJoints()), torque_input(m.numJoints()),
-        limit_force(m.numJoints(), 0),
-        anchor(3 * m.numGroundPoints()), ground_mode(m.numGroundPoints()),
-        ground_force(m.numGroundPoints()), ground_points(m.numGroundPoints()), f_ground(m.numBodies()),
+        tau(m.numJoints()), implicit(m.numJoints()),
         self_points(8 * m.box_pairs.size()), box_centre(m.numBoxes()),
         implicit_body(m.numBodies(), Mat6::Zero()) {}
 
@@ -35,25 +34,6 @@ struct Workspace {
   std::vector<Vec6> S;
   std::vector<double> q, qd, qdd, tau;
   std::vector<double> implicit;  // h*c + h^2*k of springs integrated implicitly (ABA's D += it)
-  std::vector<double> target;    // servo targets
-  std::vector<double> torque_input;  // extra joint torques given with the state
-  std::vector<int> limit_force;   // limits switched on by the second pass (+1 upper, -1 lower)
-  // Ground contact state of every box vertex (persistent, from the batch):
-  // anchor point in W, mode (0 free, 1 sliding, 2 sticking) and the normal
-  // force it carried at the last step.
-  std::vector<double> anchor, ground_mode, ground_force;
-  // This step's contact at every vertex, kept for the pass after the ABA.
-  struct GroundPoint {
-    bool touching = false, sticking = false;
-    bool must_slide = false;        // stuck outside the cone in this step's first pass
-    Vec3 x = Vec3::Zero();          // in L
-    Vec3 on_plane = Vec3::Zero();   // the vertex projected on the ground, in W
-    Vec3 anchor = Vec3::Zero();     // the anchor (in W) if it keeps sticking
-    double fn = 0;                  // explicit part of the normal force
-    Vec3 ft = Vec3::Zero();         // explicit part of the friction force
-  };
-  std::vector<GroundPoint> ground_points;
-  std::vector<Vec6> f_ground;       // per body: the ground contacts' share of f_ext
   // This step's box-box contact points (capacity: 8 per collision pair).
   struct SelfPoint {
     int a = 0, b = 0;               // bodies; the normal points from a to b
@@ -69,14 +49,8 @@ struct Workspace {
   // Per body: the h*C + h^2*K of the ground contacts integrated implicitly
   // (the ABA adds it to the body's inertia; docs/engine.md).
   std::vector<Mat6> implicit_body;
-  // The lane's root state, and the spatial momentum about W's origin that the
-  // integrator conserves (valid once the lane has taken a step).
-  Vec3 root_p = Vec3::Zero();
-  Quat root_quat = Quat::Identity();
   Vec6 root_twist = Vec6::Zero();
-  Vec6 momentum = Vec6::Zero();
-  bool momentum_valid = false;
-  Vec6 root_force = Vec6::Zero();
+  Vec6 root_force = Vec6::Zero();  // applied at the root (the ABA's input)
 };
 
 }  // namespace engine
