@@ -4,6 +4,7 @@
 add_library(ubot_search
   config.cpp
   config_json.cpp
+  experiment_stats.cpp
   hexfloat.cpp
   novelty_archive.cpp
   problem.cpp

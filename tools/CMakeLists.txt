@@ -2,6 +2,11 @@
 add_executable(ubot main.cpp sim_command.cpp arguments.cpp crosscheck_command.cpp)
 target_link_libraries(ubot PRIVATE ubot_robots CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_sources(ubot PRIVATE draw_command.cpp export_command.cpp)
+# ubot evolve and ubot stats: the search over the fitness oracle (docs/search.md).
+target_sources(ubot PRIVATE evolve_command.cpp experiment.cpp experiment_reader.cpp interrupt.cpp oracle_problem.cpp
+                            progress.cpp run_files.cpp stats_command.cpp)
+target_link_libraries(ubot PRIVATE ubot_search TBB::tbb)
+target_compile_definitions(ubot PRIVATE UBOT_VERSION="${PROJECT_VERSION}")
 # The cross-check against Bullet, when CMake found it (docs/validation.md).
 if(UBOT_HAVE_BULLET)
   target_sources(ubot PRIVATE crosscheck_report.cpp)

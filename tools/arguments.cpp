@@ -50,6 +50,17 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     ::unlink(tmp.c_str());
     throw ubot::InputError(path + ": cannot write: " + std::strerror(err));
   }
+  // The rename lives in the directory: sync it too, so after a crash the
+  // directory names either the old file or the new one, complete.
+  const std::string::size_type slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dir_fd < 0 || ::fsync(dir_fd) != 0) {
+    const int err = errno;
+    if (dir_fd >= 0) ::close(dir_fd);
+    throw ubot::InputError(path + ": cannot sync its directory: " + std::strerror(err));
+  }
+  ::close(dir_fd);
 }
 
 }  // namespace tools

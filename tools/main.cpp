@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "crosscheck_command.hpp"
+#include "evolve_command.hpp"
 #include "ubot/module_description.hpp"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,10 @@ int main(int argc, char** argv) {
   tools::addExportCommand(app, exporting);
   tools::CrosscheckOptions crosscheck;
   tools::addCrosscheckCommand(app, crosscheck);
+  tools::EvolveOptions evolve;
+  tools::addEvolveCommand(app, evolve);
+  tools::StatsOptions stats;
+  tools::addStatsCommand(app, stats);
   // An unknown command word: say which ones there are.
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
@@ -47,6 +52,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("draw")) return tools::runDraw(draw);
     if (app.got_subcommand("export")) return tools::runExport(exporting);
     if (app.got_subcommand("crosscheck")) return tools::runCrosscheck(crosscheck);
+    if (app.got_subcommand("evolve")) return tools::runEvolve(evolve);
+    if (app.got_subcommand("stats")) return tools::runStats(stats);
   } catch (const ubot::InputError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,232 @@
+// ubot evolve and ubot stats end to end on tiny budgets: the files, the same
+// bits at 1 and 2 threads, kill -9 and Ctrl-C then --resume giving the files
+// of an uninterrupted run, and one-line errors with exit code 2.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli_process.hpp"
+#include "cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using cli::contains;
+
+// worm-2, 1 s episodes: a generation of 6 particles takes some 20 ms.
+const std::string kRobot = "evolve --robot worm-2 --controller wave --seconds 1 ";
+const std::string kTiny = kRobot + "--particles 6 --seed 3 ";
+
+std::string freshDir(const std::string& name) {
+  const std::string dir = std::string(UBOT_BINARY_DIR) + "/evolve-tests/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(fs::path(dir).parent_path());
+  return dir;
+}
+
+void expectUsageError(const std::string& args, const std::string& message) {
+  const cli::Result r = cli::run(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+  EXPECT_TRUE(contains(r.out, message)) << args << "\n" << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "one line: " << r.out;
+}
+
+void expectSameFiles(const std::string& a, const std::string& b) {
+  const auto fa = cli::filesOf(a), fb = cli::filesOf(b);
+  ASSERT_FALSE(fa.empty());
+  std::vector<std::string> na, nb;
+  for (const auto& [name, bytes] : fa) na.push_back(name);
+  for (const auto& [name, bytes] : fb) nb.push_back(name);
+  ASSERT_EQ(na, nb);
+  for (const auto& [name, bytes] : fa) EXPECT_TRUE(bytes == fb.at(name)) << name << " differs";
+}
+
+nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(cli::readFile(path)); }
+
+TEST(EvolveCli, WritesTheExperimentRunTablesResultsAndStates) {
+  const std::string dir = freshDir("files");
+  const cli::Result r = cli::run(kTiny + "--algorithm bsb-pso --behaviour 1 --generations 5 --runs 2 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto e = readJson(dir + "/experiment.json");
+  EXPECT_EQ(e["format"], "ubot-evolve-experiment");
+  EXPECT_EQ(e["options"]["algorithm"], "bsb-pso");
+  EXPECT_EQ(e["options"]["particles"], 6);
+  EXPECT_EQ(e["robot"]["name"], "worm-2");
+  EXPECT_EQ(e["controller"], "wave");
+  EXPECT_EQ(e["behaviour"]["dimension"], 2);  // behaviour 1 of one COG sample: x, y
+  EXPECT_EQ(e["search"]["seed"], 3);
+  ASSERT_EQ(e["runs"].size(), 2u);
+  EXPECT_EQ(e["runs"][1]["run"], 1);
+  EXPECT_TRUE(e["module_file"]["path"].get<std::string>().find("ubot-module.json") != std::string::npos);
+  for (const char* run : {"run-000", "run-001"}) {
+    const std::string base = dir + "/" + run;
+    const std::string gens = cli::readFile(base + "-generations.csv");
+    EXPECT_EQ(gens.substr(0, gens.find('\n')),
+              "generation,evaluations,best_objective,archive_size,mean_sparseness,threshold,species,failed");
+    EXPECT_EQ(cli::csvRows(base + "-generations.csv"), 5);
+    const std::string results = cli::readFile(base + "-results.csv");
+    EXPECT_EQ(results.substr(0, results.find('\n')), "rank,id,generation,objective,p1,p2,p3,b1,b2");
+    EXPECT_GE(cli::csvRows(base + "-results.csv"), 1);
+    const auto state = readJson(base + "-state.json");
+    EXPECT_EQ(state["generation"], 5);
+  }
+  EXPECT_NE(cli::readFile(dir + "/run-000-state.json"), cli::readFile(dir + "/run-001-state.json"));
+  EXPECT_TRUE(contains(r.out, "2 of 2 runs complete"));
+  // Every algorithm runs; the hybrid's results hold its archive and pbests.
+  for (const char* algorithm : {"ob-pso", "spso", "hybrid"}) {
+    const std::string d = freshDir(std::string("files-") + algorithm);
+    const cli::Result a = cli::run(kTiny + "--algorithm " + algorithm + " --behaviour 3 --generations 4 --runs 1 --out " + d);
+    ASSERT_EQ(a.code, 0) << algorithm << "\n" << a.out;
+    EXPECT_EQ(cli::csvRows(d + "/run-000-generations.csv"), 4) << algorithm;
+    EXPECT_GE(cli::csvRows(d + "/run-000-results.csv"), 1) << algorithm;
+  }
+}
+
+TEST(EvolveCli, SameFilesAtOneAndTwoThreads) {
+  const std::string one = freshDir("threads-1"), two = freshDir("threads-2");
+  const std::string args = kTiny + "--algorithm hybrid --behaviour 2 --generations 6 --runs 3 ";
+  ASSERT_EQ(cli::run(args + "--threads 1 --out " + one).code, 0);
+  ASSERT_EQ(cli::run(args + "--threads 2 --concurrent-runs 2 --out " + two).code, 0);
+  expectSameFiles(one, two);
+}
+
+// Waits until run 0 has saved at least `rows` generations; false if the
+// process ended first.
+bool waitForGenerations(pid_t pid, const std::string& dir, int rows) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (cli::csvRows(dir + "/run-000-generations.csv") < rows) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+TEST(EvolveCli, KilledTwiceThenResumedGivesTheFilesOfAnUninterruptedRun) {
+  const std::string whole = freshDir("kill-whole"), cut = freshDir("kill-cut");
+  const std::string args = kTiny + "--algorithm bsb-pso --behaviour 1 --generations 14 --runs 2 ";
+  ASSERT_EQ(cli::run(args + "--out " + whole).code, 0);
+
+  const pid_t first = cli::spawn(args + "--out " + cut, cut + ".log");
+  ASSERT_TRUE(waitForGenerations(first, cut, 3)) << "finished before it could be killed";
+  kill(first, SIGKILL);
+  const cli::Ended a = cli::wait(first);
+  ASSERT_FALSE(a.exited);
+  EXPECT_EQ(a.code, SIGKILL);
+  ASSERT_LT(cli::csvRows(cut + "/run-001-generations.csv"), 14) << "the kill came too late to test anything";
+
+  const pid_t second = cli::spawn("evolve --resume " + cut, cut + ".log");
+  ASSERT_TRUE(waitForGenerations(second, cut, 9)) << "finished before it could be killed";
+  kill(second, SIGKILL);
+  EXPECT_FALSE(cli::wait(second).exited);
+
+  const cli::Result r = cli::run("evolve --resume " + cut);
+  ASSERT_EQ(r.code, 0) << r.out;
+  expectSameFiles(whole, cut);
+}
+
+TEST(EvolveCli, CtrlCStopsAfterSavingAGenerationWithExitCode130) {
+  const std::string whole = freshDir("int-whole"), cut = freshDir("int-cut");
+  const std::string args = kTiny + "--algorithm spso --behaviour 3 --generations 20 --runs 1 ";
+  ASSERT_EQ(cli::run(args + "--out " + whole).code, 0);
+  const pid_t pid = cli::spawn(args + "--out " + cut, cut + ".log");
+  ASSERT_TRUE(waitForGenerations(pid, cut, 2));
+  kill(pid, SIGINT);
+  const cli::Ended ended = cli::wait(pid);
+  ASSERT_TRUE(ended.exited) << "signal " << ended.code;
+  EXPECT_EQ(ended.code, 130) << cli::readFile(cut + ".log");
+  EXPECT_TRUE(contains(cli::readFile(cut + ".log"), "ubot evolve --resume")) << cli::readFile(cut + ".log");
+  // The state and the table agree: the generation in progress was saved.
+  const int rows = cli::csvRows(cut + "/run-000-generations.csv");
+  EXPECT_LT(rows, 20);
+  EXPECT_EQ(readJson(cut + "/run-000-state.json")["generation"], rows);
+  const cli::Result r = cli::run("evolve --resume " + cut + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  expectSameFiles(whole, cut);
+}
+
+TEST(EvolveCli, ResumingAFinishedExperimentChangesNothing) {
+  const std::string dir = freshDir("finished");
+  ASSERT_EQ(cli::run(kTiny + "--algorithm ob-pso --generations 3 --runs 1 --out " + dir).code, 0);
+  const auto before = cli::filesOf(dir);
+  const cli::Result r = cli::run("evolve --resume " + dir + " --algorithm ob-pso --particles 6");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(before == cli::filesOf(dir));
+}
+
+TEST(EvolveCli, BadArgumentsGetOneLineNamingTheOptionAndExitCode2) {
+  const std::string dir = freshDir("bad");
+  expectUsageError(kTiny + "--algorithm pso --out " + dir, "--algorithm: unknown 'pso'; allowed: ob-pso, bsb-pso, spso, hybrid");
+  expectUsageError(kTiny + "--out " + dir, "--algorithm is required");
+  expectUsageError(kTiny + "--algorithm bsb-pso --behaviour 5 --out " + dir, "--behaviour 5: allowed 1, 2, 3, 4");
+  expectUsageError(kRobot + "--algorithm ob-pso --particles 0 --out " + dir, "--particles 0: allowed 1 .. 100000");
+  expectUsageError(kRobot + "--algorithm bsb-pso --particles 1 --out " + dir, "--particles 1: allowed 2 .. 100000");
+  expectUsageError(kTiny + "--algorithm ob-pso --generations 0 --out " + dir, "--generations 0: allowed 1 ..");
+  expectUsageError(kTiny + "--algorithm ob-pso --runs 0 --out " + dir, "--runs 0: allowed 1 .. 1000");
+  expectUsageError(kTiny + "--algorithm ob-pso --k 5 --out " + dir, "--k: only for --algorithm bsb-pso or hybrid");
+  expectUsageError(kTiny + "--algorithm ob-pso --radius 0.2 --out " + dir, "--radius: only for --algorithm spso");
+  expectUsageError(kTiny + "--algorithm hybrid --generations 4 --novelty-generations 5 --out " + dir,
+                   "--novelty-generations 5: allowed 0 .. 4");
+  expectUsageError(kTiny + "--algorithm ob-pso --threads 0 --out " + dir, "--threads 0: allowed 1 ..");
+  expectUsageError("evolve --robot worm-2 --algorithm ob-pso --seconds 0.5 --out " + dir, "--seconds 0.5");
+  expectUsageError(kTiny + "--algorithm ob-pso", "--out DIR is required");
+  EXPECT_FALSE(fs::exists(dir)) << "nothing written for bad arguments";
+  // A directory that cannot be made: its parent is a file.
+  const std::string file = freshDir("a-file");
+  { std::ofstream(file) << "x"; }
+  expectUsageError(kTiny + "--algorithm ob-pso --out " + file + "/sub", "--out " + file + "/sub: cannot create the directory");
+
+  // An experiment directory is never overwritten, and resuming checks it is one.
+  ASSERT_EQ(cli::run(kTiny + "--algorithm ob-pso --generations 2 --runs 1 --out " + dir).code, 0);
+  const auto before = cli::filesOf(dir);
+  expectUsageError(kTiny + "--algorithm ob-pso --generations 2 --runs 1 --out " + dir, "already holds an experiment");
+  expectUsageError("evolve --resume " + dir + " --particles 7", "--particles 7 conflicts with the experiment in " + dir);
+  expectUsageError("evolve --resume " + dir + " --algorithm spso", "--algorithm spso conflicts with the experiment");
+  expectUsageError("evolve --resume " + file, "no experiment.json there");
+  EXPECT_TRUE(before == cli::filesOf(dir)) << "a refused command must not touch the experiment";
+  // A state file from another experiment.
+  const std::string other = freshDir("bad-other");
+  ASSERT_EQ(cli::run(kRobot + "--particles 6 --algorithm ob-pso --generations 2 --runs 1 --seed 4 --out " + other).code, 0);
+  fs::copy_file(other + "/run-000-state.json", dir + "/run-000-state.json", fs::copy_options::overwrite_existing);
+  expectUsageError("evolve --resume " + dir, "run-000-state.json: saved by another experiment");
+  fs::copy_file(other + "/experiment.json", dir + "/experiment.json", fs::copy_options::overwrite_existing);
+  fs::copy_file(other + "/run-000-state.json", dir + "/run-000-state.json", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(cli::run("evolve --resume " + dir).code, 0) << "a consistent copy resumes";
+}
+
+TEST(StatsCli, ComparesTwoExperimentsOnTheTerminalAndInCsv) {
+  const std::string a = freshDir("stats-a"), b = freshDir("stats-b"), csv = freshDir("stats.csv");
+  ASSERT_EQ(cli::run(kTiny + "--algorithm bsb-pso --behaviour 3 --generations 4 --runs 3 --out " + a).code, 0);
+  ASSERT_EQ(cli::run(kTiny + "--algorithm ob-pso --behaviour 3 --generations 4 --runs 3 --out " + b).code, 0);
+  const cli::Result r = cli::run("stats " + a + " " + b + " --threshold 0.01 --csv " + csv);
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* part : {"best distance", "Student t", "Welch t", "Mann-Whitney U", "diversity"})
+    EXPECT_TRUE(contains(r.out, part)) << part << "\n" << r.out;
+  // The CSV's mean best distance is the mean of the runs' last best_objective.
+  double sum = 0;
+  for (int run = 0; run < 3; ++run) {
+    std::ifstream in(a + "/run-00" + std::to_string(run) + "-generations.csv");
+    std::string line, last;
+    while (std::getline(in, line)) last = line;
+    std::vector<std::string> cells;
+    std::stringstream s(last);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    sum += std::stod(cells[2]);
+  }
+  const std::string table = cli::readFile(csv);
+  EXPECT_EQ(table.substr(0, table.find('\n')), "experiment,other,run,statistic,value");
+  const std::string key = a + ",,,best_mean,";
+  const std::size_t at = table.find(key);
+  ASSERT_NE(at, std::string::npos) << table;
+  EXPECT_NEAR(std::stod(table.substr(at + key.size())), sum / 3, 1e-12);
+  EXPECT_TRUE(contains(table, a + "," + b + ",,welch_p,"));
+  EXPECT_TRUE(contains(table, a + ",,2,generations_to_threshold,"));
+  expectUsageError("stats " + a + " /nonexistent-dir", "/nonexistent-dir: no experiment.json");
+}
+
+}  // namespace

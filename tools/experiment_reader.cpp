@@ -1,0 +1,108 @@
+#include "experiment_reader.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "experiment.hpp"
+#include "run_files.hpp"
+
+namespace tools {
+namespace {
+
+[[noreturn]] void bad(const std::string& message) { throw ubot::InputError(message); }
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return cells;
+    start = comma + 1;
+  }
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+Csv readCsv(const std::string& path) {
+  std::istringstream in(readWholeFile(path, "stats:"));
+  Csv csv;
+  std::string line;
+  if (!std::getline(in, line)) bad(path + ": empty (expected a header line)");
+  csv.header = splitCsvLine(line);
+  while (std::getline(in, line)) {
+    csv.rows.push_back(splitCsvLine(line));
+    if (csv.rows.back().size() != csv.header.size())
+      bad(path + ": line " + std::to_string(csv.rows.size() + 1) + " has " + std::to_string(csv.rows.back().size()) +
+          " cells, the header " + std::to_string(csv.header.size()));
+  }
+  return csv;
+}
+
+double number(const std::string& cell, const std::string& path, std::size_t line) {
+  double x = 0;
+  const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
+  if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size())
+    bad(path + ": line " + std::to_string(line) + ": '" + cell + "' is not a number");
+  return x;
+}
+
+std::size_t column(const Csv& csv, const std::string& name, const std::string& path) {
+  for (std::size_t c = 0; c < csv.header.size(); ++c)
+    if (csv.header[c] == name) return c;
+  bad(path + ": no column '" + name + "'");
+}
+
+}  // namespace
+
+ExperimentSummary readExperiment(const std::string& dir, std::size_t top) {
+  const std::string file = dir + "/experiment.json";
+  if (!std::filesystem::exists(file)) bad(dir + ": no experiment.json; not a directory written by ubot evolve");
+  ExperimentSummary s;
+  s.dir = dir;
+  std::size_t runs = 0, dim = 0;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(readWholeFile(file, "stats:"));
+    if (j.value("format", "") != kExperimentFormat) bad(file + ": not an experiment written by ubot evolve");
+    s.algorithm = j.at("options").at("algorithm").get<std::string>();
+    s.robot = j.at("robot").at("name").get<std::string>();
+    s.controller = j.at("controller").get<std::string>();
+    s.behaviour = j.at("behaviour").at("index").get<int>();
+    dim = j.at("behaviour").at("dimension").get<std::size_t>();
+    s.generations = j.at("generations_per_run").get<std::size_t>();
+    runs = j.at("runs").size();
+  } catch (const nlohmann::json::exception& e) {
+    bad(file + ": " + e.what());
+  }
+  for (std::size_t r = 0; r < runs; ++r) {
+    const RunFiles f = runFiles(dir, r);
+    RunSummary run;
+    run.run = r;
+    if (!std::filesystem::exists(f.generations)) {  // not started yet
+      s.runs.push_back(run);
+      continue;
+    }
+    const Csv gens = readCsv(f.generations);
+    const std::size_t best = column(gens, "best_objective", f.generations);
+    for (std::size_t i = 0; i < gens.rows.size(); ++i)
+      run.best_so_far.push_back(number(gens.rows[i][best], f.generations, i + 2));
+    run.complete = run.best_so_far.size() == s.generations;
+    const Csv results = readCsv(f.results);
+    std::vector<std::size_t> b;
+    for (std::size_t k = 1; k <= dim; ++k) b.push_back(column(results, "b" + std::to_string(k), f.results));
+    for (std::size_t i = 0; i < results.rows.size() && i < top; ++i) {
+      std::vector<double> v;
+      for (std::size_t c : b) v.push_back(number(results.rows[i][c], f.results, i + 2));
+      run.top_behaviours.push_back(std::move(v));
+    }
+    s.runs.push_back(std::move(run));
+  }
+  return s;
+}
+
+}  // namespace tools
