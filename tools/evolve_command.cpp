@@ -62,7 +62,8 @@ void addEvolveCommand(CLI::App& app, EvolveOptions& o) {
   c->add_option("--resume", o.resume, "Continue the experiment in this directory (other options must agree or be left out)");
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it");
   c->add_option("--concurrent-runs", o.concurrent_runs,
-                "Runs evolved at once (default 1: one run at a time, its swarm spread over the threads)");
+                "Runs evolved at once, each evaluating its swarm as one batch (default: as many as threads; "
+                "1: one run at a time, its batch spread over the threads)");
 }
 
 namespace {
@@ -220,7 +221,10 @@ int runEvolve(const EvolveOptions& given) {
     done += slots.back().run->generation();
     if (!slots.back().run->best().empty()) best[r] = slots.back().run->best().objective;
   }
-  const int concurrent = std::min<int>(given.concurrent_runs > 0 ? given.concurrent_runs : kDefaultConcurrentRuns,
+  // As many runs at once as threads by default: each run's batch then keeps
+  // to its own thread, with no per-step join across threads (docs/search.md,
+  // "Parallelism"). Idle threads still help the runs that are left.
+  const int concurrent = std::min<int>(given.concurrent_runs > 0 ? given.concurrent_runs : threads,
                                        static_cast<int>(runs));
   std::cerr << "evolve: " << e.options.algorithm << " on " << e.oracle->robot().name << " (" << e.options.controller
             << " controller), behaviour " << e.behaviour << ", " << runs << " runs x " << e.totalGenerations()

@@ -27,13 +27,9 @@ struct EvolveOptions {
   std::string out;
   std::string resume;
   int threads = 0;          // 0: every core
-  int concurrent_runs = 0;  // 0: the default (kDefaultConcurrentRuns)
+  int concurrent_runs = 0;  // 0: as many as threads
   CLI::App* command = nullptr;  // to tell which options were given
 };
-
-// Runs at once; each run evaluates its swarm as one oracle batch spread over
-// the threads. Measured on 2 cores in docs/search.md ("Parallelism").
-inline constexpr int kDefaultConcurrentRuns = 1;
 
 void addEvolveCommand(CLI::App& app, EvolveOptions& o);
 // 0 when every run finished, 130 after SIGINT (143 after SIGTERM), with the
