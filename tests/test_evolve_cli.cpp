@@ -227,6 +227,13 @@ TEST(StatsCli, ComparesTwoExperimentsOnTheTerminalAndInCsv) {
   EXPECT_TRUE(contains(table, a + "," + b + ",,welch_p,"));
   EXPECT_TRUE(contains(table, a + ",,2,generations_to_threshold,"));
   expectUsageError("stats " + a + " /nonexistent-dir", "/nonexistent-dir: no experiment.json");
+  // A run that has not finished is left out, and said to be.
+  const std::string gens = cli::readFile(b + "/run-002-generations.csv");
+  std::ofstream(b + "/run-002-generations.csv") << gens.substr(0, gens.find('\n', gens.find('\n') + 1) + 1);
+  fs::remove(b + "/run-002-results.csv");
+  const cli::Result partial = cli::run("stats " + a + " " + b);
+  ASSERT_EQ(partial.code, 0) << partial.out;
+  EXPECT_TRUE(contains(partial.out, "(1 of 3 runs incomplete, left out)")) << partial.out;
 }
 
 }  // namespace

@@ -101,12 +101,15 @@ Experiment experimentToResume(const EvolveOptions& given) {
         std::to_string(kExperimentVersion) + ")");
   // Options given again must agree with the experiment's.
   const json given_values = givenOptionsJson(given);
+  const json& stored_values = stored.at("options");
   for (const std::string& name : givenOptionNames(given)) {
     if (!given_values.contains(name)) continue;  // --resume, --out, --threads, --concurrent-runs
-    if (given_values[name] != stored["options"][name])
-      bad("--" + name + " " + (given_values[name].is_string() ? given_values[name].get<std::string>()
-                                                             : given_values[name].dump()) +
-          " conflicts with the experiment in " + dir + " (" + name + " = " + stored["options"][name].dump() +
+    const json& value = given_values.at(name);
+    const std::string was = stored_values.is_object() && stored_values.contains(name) ? stored_values.at(name).dump()
+                                                                                     : std::string("missing");
+    if (was != value.dump())
+      bad("--" + name + " " + (value.is_string() ? value.get<std::string>() : value.dump()) +
+          " conflicts with the experiment in " + dir + " (" + name + " = " + was +
           "); leave it out to resume, or start a new experiment with --out");
   }
   Experiment e = resolveExperiment(optionsFromJson(stored["options"], file));

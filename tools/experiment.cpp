@@ -138,6 +138,8 @@ Experiment resolveExperiment(const EvolveOptions& given) {
 }
 
 json givenOptionsJson(const EvolveOptions& o) {
+  // null: a parameter the algorithm does not use.
+  const auto orNull = [](auto value, bool unused) { return unused ? json(nullptr) : json(value); };
   return json{{"robot", o.robot},
               {"controller", o.controller},
               {"algorithm", o.algorithm},
@@ -146,9 +148,9 @@ json givenOptionsJson(const EvolveOptions& o) {
               {"generations", o.generations},
               {"runs", o.runs},
               {"seed", o.seed},
-              {"k", o.k},
-              {"radius", o.radius},
-              {"novelty-generations", o.novelty_generations},
+              {"k", orNull(o.k, o.k == -1)},
+              {"radius", orNull(o.radius, o.radius < 0)},
+              {"novelty-generations", orNull(o.novelty_generations, o.novelty_generations == -1)},
               {"seconds", o.seconds},
               {"module", o.module_file.empty() ? std::string() : absolute(o.module_file)}};
 }
@@ -164,9 +166,9 @@ EvolveOptions optionsFromJson(const json& j, const std::string& file) {
     o.generations = j.at("generations").get<long>();
     o.runs = j.at("runs").get<long>();
     o.seed = j.at("seed").get<std::uint64_t>();
-    o.k = j.at("k").get<long>();
-    o.radius = j.at("radius").get<double>();
-    o.novelty_generations = j.at("novelty-generations").get<long>();
+    o.k = j.at("k").is_null() ? -1 : j.at("k").get<long>();
+    o.radius = j.at("radius").is_null() ? -1.0 : j.at("radius").get<double>();
+    o.novelty_generations = j.at("novelty-generations").is_null() ? -1 : j.at("novelty-generations").get<long>();
     o.seconds = j.at("seconds").get<double>();
     o.module_file = j.at("module").get<std::string>();
   } catch (const json::exception& err) {

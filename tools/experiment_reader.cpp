@@ -92,6 +92,10 @@ ExperimentSummary readExperiment(const std::string& dir, std::size_t top) {
     for (std::size_t i = 0; i < gens.rows.size(); ++i)
       run.best_so_far.push_back(number(gens.rows[i][best], f.generations, i + 2));
     run.complete = run.best_so_far.size() == s.generations;
+    if (!run.complete) {  // still running or stopped: not counted, so its results are not needed
+      s.runs.push_back(std::move(run));
+      continue;
+    }
     const Csv results = readCsv(f.results);
     std::vector<std::size_t> b;
     for (std::size_t k = 1; k <= dim; ++k) b.push_back(column(results, "b" + std::to_string(k), f.results));
