@@ -1,6 +1,7 @@
 // ubot stats: compares experiments written by ubot evolve (docs/search.md,
 // "Comparing experiments"): best distance, generations to a threshold,
 // diversity of each run's best results, and the three two-sample tests.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -89,7 +90,9 @@ int runStats(const StatsOptions& o) {
     all.push_back(figuresOf(readExperiment(dir, static_cast<std::size_t>(o.top)), o.threshold));
 
   const std::string t = fixed(o.threshold, 2);
-  std::printf("%-24s %-8s %4s  %-18s %8s  %8s %9s %9s  %9s\n", "experiment", "alg", "runs", "best distance (m)",
+  int w = 10;  // width of the experiment column
+  for (const std::string& dir : o.dirs) w = std::max(w, static_cast<int>(dir.size()));
+  std::printf("%-*s %-8s %4s  %-18s %8s  %10s %9s %9s  %9s\n", w, "experiment", "alg", "runs", "best distance (m)",
               "median", ("reach " + t).c_str(), "gens mean", "(reached)", "diversity");
   CsvOut csv;
   for (const Figures& f : all) {
@@ -105,7 +108,7 @@ int runStats(const StatsOptions& o) {
     std::snprintf(runs, sizeof runs, "%zu", n);
     char reached[32];
     std::snprintf(reached, sizeof reached, "%zu/%zu", reach.reached, n);
-    std::printf("%-24s %-8s %4s  %-18s %8s  %8s %9s %9s  %9s\n", name.c_str(), f.summary.algorithm.c_str(), runs,
+    std::printf("%-*s %-8s %4s  %-18s %8s  %10s %9s %9s  %9s\n", w, name.c_str(), f.summary.algorithm.c_str(), runs,
                 (fixed(mean, 4) + " ± " + fixed(sd, 4)).c_str(), fixed(median, 4).c_str(), reached,
                 n > 0 ? fixed(reach.mean_counting_budget, 1).c_str() : "n/a", fixed(reach.mean_of_reached, 1).c_str(),
                 fixed(diversity, 4).c_str());
@@ -135,14 +138,14 @@ int runStats(const StatsOptions& o) {
     std::printf("\n");
   }
   if (all.size() >= 2) {
-    std::printf("\nbest distance, two-sided p-values:\n%-24s %-24s %10s %10s %14s\n", "experiment", "other",
+    std::printf("\nbest distance, two-sided p-values:\n%-*s %-*s %10s %10s %14s\n", w, "experiment", w, "other",
                 "Student t", "Welch t", "Mann-Whitney U");
     for (std::size_t a = 0; a < all.size(); ++a)
       for (std::size_t b = a + 1; b < all.size(); ++b) {
         const stats::Comparison c = stats::compare(all[a].best, all[b].best);
         const std::string& x = all[a].summary.dir;
         const std::string& y = all[b].summary.dir;
-        std::printf("%-24s %-24s %10s %10s %14s\n", x.c_str(), y.c_str(), pValue(c.student.p).c_str(),
+        std::printf("%-*s %-*s %10s %10s %14s\n", w, x.c_str(), w, y.c_str(), pValue(c.student.p).c_str(),
                     pValue(c.welch.p).c_str(), pValue(c.mann_whitney.p).c_str());
         csv.add(x, y, "", "student_t", c.student.t);
         csv.add(x, y, "", "student_p", c.student.p);
