@@ -38,6 +38,22 @@ else()
                  "the Bullet cross-check (ubot crosscheck, tests/peers) is not built")
 endif()
 
+# Optional: MuJoCo, a peer of `ubot bench --peers` and the loader of the MJCF
+# export test (docs/performance.md). Debian: libmujoco-dev.
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  set(UBOT_HAVE_MUJOCO ON)
+  message(STATUS "MuJoCo ${mujoco_VERSION} found: building the MuJoCo peer (ubot bench --peers) and test_export_mujoco")
+  # Debian's package names /usr/include/libqhull_r/ without shipping it.
+  get_target_property(mujoco_include mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  list(FILTER mujoco_include EXCLUDE REGEX "libqhull_r")
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_include}")
+else()
+  set(UBOT_HAVE_MUJOCO OFF)
+  message(STATUS "MuJoCo NOT found (Debian: libmujoco-dev): the MuJoCo peer (ubot bench --peers) "
+                 "and test_export_mujoco are not built")
+endif()
+
 # Where the binaries look for the module description and the catalogue by
 # default; the UBOT_DATA_DIR environment variable overrides it at run time.
 set(UBOT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/ubot/data")

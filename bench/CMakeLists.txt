@@ -1,5 +1,21 @@
-add_executable(ubot_bench_engine bench_step.cpp)
-target_link_libraries(ubot_bench_engine PRIVATE ubot_robots benchmark::benchmark)
+# `ubot bench` (the episodes in our engine and the peers) and the Google
+# Benchmarks (docs/performance.md).
+add_library(ubot_bench_core bench_case.cpp bench_ours.cpp)
+target_link_libraries(ubot_bench_core PUBLIC ubot_robots PRIVATE TBB::tbb)
+
+add_subdirectory(peers)
+
+# Our engine: the whole step for worm-4/8/16 at batch 1 .. 256, and its
+# components (bench_components.cpp: the one file to adapt when they change).
+add_executable(ubot_bench_engine bench_step.cpp bench_components.cpp bench_worms.cpp)
+target_link_libraries(ubot_bench_engine PRIVATE ubot_bench_core benchmark::benchmark_main)
+
+# Ours, MuJoCo and Bullet stepping worm-8 with the same genes, in one run.
+add_executable(ubot_bench_peers_step bench_peers.cpp bench_worms.cpp)
+target_link_libraries(ubot_bench_peers_step PRIVATE ubot_bench_peers benchmark::benchmark_main)
+if(UBOT_HAVE_MUJOCO)
+  target_compile_definitions(ubot_bench_peers_step PRIVATE UBOT_HAVE_MUJOCO)
+endif()
 if(UBOT_HAVE_BULLET)
-  add_subdirectory(peers)
+  target_compile_definitions(ubot_bench_peers_step PRIVATE UBOT_HAVE_BULLET)
 endif()

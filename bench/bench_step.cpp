@@ -1,25 +1,56 @@
-// Microbenchmark of the whole step (issue 3 adds the rest).
+// The whole step, engine::step on a batch (with the controller's targets set
+// each step, as in an episode): worm-4/8/16 at batch 1, 8, 20, 64 and 256 on
+// one thread, and worm-8 on two. BM_ControllerTargets is the targets alone.
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
+#include <numeric>
+
+#include "bench_worms.hpp"
 #include "engine/step.hpp"
-#include "ubot/controller.hpp"
 
-static void BM_StepWorm(benchmark::State& st) {
-  const ubot::ModuleDescription d = ubot::loadModuleDescription(ubot::defaultModuleFile());
-  const ubot::Robot r = ubot::buildWorm(d, static_cast<int>(st.range(0)));
-  const int batch = static_cast<int>(st.range(1));
-  engine::BatchState s(r.model, batch);
-  for (int l = 0; l < batch; ++l) s.set(r.model, l, r.rest);
-  const double genes[] = {-0.3, 1.2, 0.9};
-  std::vector<double> targets(r.model.numJoints());
+namespace {
+
+double contactSum(const engine::BatchState& s) {
+  return std::accumulate(s.contact_points.begin(), s.contact_points.end(), 0.0);
+}
+
+void BM_Step(benchmark::State& st) {
+  const int modules = static_cast<int>(st.range(0)), batch = static_cast<int>(st.range(1));
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, st.range(2));
+  const ubot::Robot& r = bench::worm(modules);
+  const std::vector<double> genes = bench::wormGenes(r, batch);
+  engine::BatchState s = bench::warmBatch(r, genes, batch, bench::kWarmSeconds);
+  const double contacts0 = contactSum(s);
   for (auto _ : st) {
-    for (int l = 0; l < batch; ++l) {
-      ubot::controllerTargets(ubot::ControllerType::Wave, r, genes, s.time, targets.data());
-      for (int j = 0; j < r.model.numJoints(); ++j) s.target(j, l) = targets[j];
-    }
+    bench::setTargets(r, genes, s);
     engine::step(r.model, s);
   }
-  st.counters["robot_steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()) * batch, benchmark::Counter::kIsRate);
+  const double robot_steps = static_cast<double>(st.iterations()) * batch;
+  st.counters["robot_steps/s"] = benchmark::Counter(robot_steps, benchmark::Counter::kIsRate);
+  st.counters["contacts"] = (contactSum(s) - contacts0) / robot_steps;  // per robot-step
 }
-BENCHMARK(BM_StepWorm)->Args({8, 1})->Args({8, 20});
-BENCHMARK_MAIN();
+BENCHMARK(BM_Step)
+    ->ArgsProduct({{4, 8, 16}, {1, 8, 20, 64, 256}, {1}})
+    ->Args({8, 20, 2})
+    ->Args({8, 64, 2})
+    ->Args({8, 256, 2})
+    ->ArgNames({"worm", "batch", "threads"})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_ControllerTargets(benchmark::State& st) {
+  const int modules = static_cast<int>(st.range(0)), batch = static_cast<int>(st.range(1));
+  const ubot::Robot& r = bench::worm(modules);
+  const std::vector<double> genes = bench::wormGenes(r, batch);
+  engine::BatchState s(r.model, batch);
+  for (auto _ : st) {
+    bench::setTargets(r, genes, s);
+    s.time += r.model.options.dt;
+    benchmark::ClobberMemory();
+  }
+  st.counters["robot_steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()) * batch,
+                                                    benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ControllerTargets)->ArgsProduct({{4, 8, 16}, {20}})->ArgNames({"worm", "batch"});
+
+}  // namespace

@@ -2,6 +2,9 @@
 add_executable(ubot main.cpp sim_command.cpp arguments.cpp crosscheck_command.cpp)
 target_link_libraries(ubot PRIVATE ubot_robots CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_sources(ubot PRIVATE draw_command.cpp export_command.cpp)
+# ubot bench: our engine, and the peers that CMake found (bench/peers).
+target_sources(ubot PRIVATE bench_command.cpp bench_report.cpp)
+target_link_libraries(ubot PRIVATE ubot_bench_peers TBB::tbb)
 # The cross-check against Bullet, when CMake found it (docs/validation.md).
 if(UBOT_HAVE_BULLET)
   target_sources(ubot PRIVATE crosscheck_report.cpp)

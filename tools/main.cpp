@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench_command.hpp"
 #include "commands.hpp"
 #include "crosscheck_command.hpp"
 #include "ubot/module_description.hpp"
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
   tools::addExportCommand(app, exporting);
   tools::CrosscheckOptions crosscheck;
   tools::addCrosscheckCommand(app, crosscheck);
+  tools::BenchOptions bench;
+  tools::addBenchCommand(app, bench);
   // An unknown command word: say which ones there are.
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("draw")) return tools::runDraw(draw);
     if (app.got_subcommand("export")) return tools::runExport(exporting);
     if (app.got_subcommand("crosscheck")) return tools::runCrosscheck(crosscheck);
+    if (app.got_subcommand("bench")) return tools::runBench(bench);
   } catch (const ubot::InputError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";
     return 2;

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <random>
 
+#include "bench/bench_case.hpp"
 #include "crosscheck.hpp"
 #include "engine/kinematics.hpp"
 #include "engine/step.hpp"
@@ -14,13 +15,7 @@ using engine::Mat3;
 using engine::Vec3;
 
 std::vector<double> randomGenes(ubot::ControllerType c, const ubot::Robot& r, int count, std::uint64_t seed) {
-  const std::vector<ubot::GeneRange> ranges = ubot::geneRanges(c, r);
-  std::mt19937_64 rng(seed);
-  std::vector<double> genes;
-  genes.reserve(ranges.size() * count);
-  for (int k = 0; k < count; ++k)
-    for (const ubot::GeneRange& g : ranges) genes.push_back(std::uniform_real_distribution<double>(g.lo, g.hi)(rng));
-  return genes;
+  return bench::uniformGenes(c, r, count, seed);  // the same draw as `ubot bench`
 }
 
 std::vector<double> freeFlightGenes(ubot::ControllerType c, const ubot::Robot& r, std::uint64_t seed) {

@@ -1,13 +1,25 @@
-# The small version of the Bullet cross-check (docs/validation.md); only
-# configured when CMake found Bullet. Cases named Long* run only with
-# -DUBOT_LONG_TESTS=ON.
+# The peers' tests: the small version of the Bullet cross-check
+# (docs/validation.md) and the MuJoCo peer of the benchmarks
+# (docs/performance.md), each configured only when CMake found its peer.
+# Cases named Long* run only with -DUBOT_LONG_TESTS=ON.
 include(GoogleTest)
-add_executable(test_crosscheck test_crosscheck.cpp)
-target_link_libraries(test_crosscheck PRIVATE ubot_crosscheck GTest::gtest_main)
-target_compile_definitions(test_crosscheck PRIVATE UBOT_BINARY_DIR="${CMAKE_BINARY_DIR}")
-add_dependencies(test_crosscheck ubot)  # the report test runs the command
-if(UBOT_LONG_TESTS)
-  gtest_discover_tests(test_crosscheck DISCOVERY_TIMEOUT 60)
-else()
-  gtest_discover_tests(test_crosscheck TEST_FILTER "-Long*:*.Long*" DISCOVERY_TIMEOUT 60)
+set(UBOT_PEER_TESTS "")
+if(UBOT_HAVE_BULLET)
+  add_executable(test_crosscheck test_crosscheck.cpp)
+  target_link_libraries(test_crosscheck PRIVATE ubot_crosscheck GTest::gtest_main)
+  add_dependencies(test_crosscheck ubot)  # the report test runs the command
+  list(APPEND UBOT_PEER_TESTS test_crosscheck)
 endif()
+if(UBOT_HAVE_MUJOCO)
+  add_executable(test_mujoco_peer test_mujoco_peer.cpp)
+  target_link_libraries(test_mujoco_peer PRIVATE ubot_peers_mujoco GTest::gtest_main)
+  list(APPEND UBOT_PEER_TESTS test_mujoco_peer)
+endif()
+foreach(name IN LISTS UBOT_PEER_TESTS)
+  target_compile_definitions(${name} PRIVATE UBOT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(UBOT_LONG_TESTS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} TEST_FILTER "-Long*:*.Long*" DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()

@@ -1,0 +1,72 @@
+#include "bench_worms.hpp"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "bench_case.hpp"
+#include "engine/step.hpp"
+#include "ubot/controller.hpp"
+
+namespace bench {
+
+namespace {
+constexpr ubot::ControllerType kController = ubot::ControllerType::TwoJointWave;
+}
+
+const ubot::Robot& worm(int modules) {
+  static std::mutex lock;
+  static std::map<int, ubot::Robot> built;
+  const std::lock_guard<std::mutex> guard(lock);
+  auto it = built.find(modules);
+  if (it == built.end()) {
+    static const ubot::ModuleDescription d = ubot::loadModuleDescription(ubot::defaultModuleFile());
+    it = built.emplace(modules, ubot::buildWorm(d, modules)).first;
+  }
+  return it->second;
+}
+
+std::vector<double> wormGenes(const ubot::Robot& r, int batch) { return uniformGenes(kController, r, batch, 1); }
+
+void setTargets(const ubot::Robot& r, const std::vector<double>& genes, engine::BatchState& s) {
+  const std::size_t G = genes.size() / s.lanes;
+  std::vector<double> t(r.model.numJoints());
+  for (int l = 0; l < s.lanes; ++l) {
+    ubot::controllerTargets(kController, r, genes.data() + l * G, s.time, t.data());
+    for (int j = 0; j < r.model.numJoints(); ++j) s.target(j, l) = t[j];
+  }
+}
+
+engine::BatchState warmBatch(const ubot::Robot& r, const std::vector<double>& genes, int batch, double seconds) {
+  engine::BatchState s(r.model, batch);
+  for (int l = 0; l < batch; ++l) s.set(r.model, l, r.rest);
+  for (long k = std::lround(seconds / r.model.options.dt); k > 0; --k) {
+    setTargets(r, genes, s);
+    engine::step(r.model, s);
+  }
+  return s;
+}
+
+std::vector<engine::Workspace> warmLanes(const ubot::Robot& r, const std::vector<double>& genes, int lanes,
+                                         double seconds) {
+  const engine::Model& m = r.model;
+  const std::size_t G = genes.size() / lanes;
+  std::vector<engine::Workspace> out(lanes, engine::Workspace(m));
+  const long steps = std::lround(seconds / m.options.dt);
+  for (int l = 0; l < lanes; ++l) {
+    engine::Workspace& ws = out[l];
+    ws.root_p = r.rest.p;
+    ws.root_quat = r.rest.quat;
+    ws.root_twist << r.rest.w, r.rest.v;
+    ws.q = r.rest.q;
+    ws.qd = r.rest.qd;
+    int contacts = 0;
+    for (long k = 0; k < steps; ++k) {
+      ubot::controllerTargets(kController, r, genes.data() + l * G, k * m.options.dt, ws.target.data());
+      engine::stepLane(m, ws, contacts);
+    }
+  }
+  return out;
+}
+
+}  // namespace bench

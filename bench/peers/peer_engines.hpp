@@ -1,0 +1,29 @@
+#pragma once
+// The peer engines of `ubot bench --peers`: which were built, how to get the
+// missing ones, and how each runs a bench case (the same robots, genes,
+// controllers and episodes as ours).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bench/bench_case.hpp"
+
+namespace bench {
+
+struct PeerEngine {
+  std::string name;        // "mujoco", "bullet"
+  std::string label;       // for people: "MuJoCo", "Bullet btMultiBody"
+  bool built = false;
+  std::string how_to_get;  // when not built: the Debian package and what to re-run
+  std::function<EngineResult(const BenchCase&)> run;  // empty when not built
+};
+
+// Every peer, built or not, in the order the bench runs them.
+std::vector<PeerEngine> peerEngines();
+
+// Each peer's episodes: one simulation per robot (its own mjData or Bullet
+// world), robots split across threads. Only in builds with that peer.
+EngineResult runMujoco(const BenchCase& c);
+EngineResult runBullet(const BenchCase& c);
+
+}  // namespace bench

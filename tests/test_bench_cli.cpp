@@ -1,0 +1,102 @@
+// ubot bench: the record is complete and finite, the peers built in run and
+// the missing ones are named; bad options get one line and exit code 2. No
+// timed assertions: speed is measured by the bench, not tested.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using cli::contains;
+using cli::run;
+
+const char* kSmall = "bench --robot worm-2 --batch 3 --seconds 0.2 --repetitions 1 --json";
+
+void expectFiniteRecord(const nlohmann::json& e, const std::string& engine) {
+  SCOPED_TRACE(engine);
+  const double rate = e["robot_steps_per_s"]["median"];
+  EXPECT_TRUE(std::isfinite(rate) && rate > 0);
+  EXPECT_EQ(e["robot_steps_per_repetition"].get<long>(), 3 * 200);
+  const double contacts = e["mean_contacts"];
+  EXPECT_TRUE(std::isfinite(contacts) && contacts > 0);  // worm-2 lies on the ground
+  EXPECT_EQ(e["distances_m"].size(), 3u);
+  EXPECT_EQ(e["failed"].get<int>(), 0);
+}
+
+TEST(BenchCli, JsonHasFiniteRobotStepsAndContacts) {
+  const cli::Result r = run(kSmall);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["robot"], "worm-2");
+  EXPECT_EQ(j["steps"].get<long>(), 200);
+  ASSERT_EQ(j["genes"].size(), 3u);
+  EXPECT_EQ(j["genes"][0].size(), 4u);  // two-joint wave
+  ASSERT_TRUE(j["engines"].contains("ours"));
+  expectFiniteRecord(j["engines"]["ours"], "ours");
+  EXPECT_EQ(j["engines"].size(), 1u);  // no peers without --peers
+  // Explicit seed: the same genes and the same distances, run after run.
+  const auto again = nlohmann::json::parse(run(kSmall).out);
+  EXPECT_EQ(again["genes"], j["genes"]);
+  EXPECT_EQ(again["engines"]["ours"]["distances_m"], j["engines"]["ours"]["distances_m"]);
+}
+
+TEST(BenchCli, PeersInTheBuildRunAndMissingOnesAreNamed) {
+  const cli::Result r = run(std::string(kSmall) + " --peers --threads 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  expectFiniteRecord(j["engines"]["ours"], "ours");
+  EXPECT_TRUE(j["engines"]["ours"]["penetration"].contains("ground"));
+  const std::vector<std::pair<std::string, bool>> peers = {{"mujoco", UBOT_HAVE_MUJOCO}, {"bullet", UBOT_HAVE_BULLET}};
+  for (const auto& [name, built] : peers) {
+    SCOPED_TRACE(name);
+    const auto& missing = j["missing_peers"];
+    const bool named = std::any_of(missing.begin(), missing.end(), [&](const auto& m) { return m["engine"] == name; });
+    if (built) {
+      ASSERT_TRUE(j["engines"].contains(name));
+      expectFiniteRecord(j["engines"][name], name);
+      EXPECT_GT(j["engines"][name]["ours_over_this"].get<double>(), 0);
+      EXPECT_TRUE(j["engines"][name]["penetration"].contains("ground"));
+      EXPECT_FALSE(named);
+    } else {
+      EXPECT_FALSE(j["engines"].contains(name));
+      EXPECT_TRUE(named);
+    }
+  }
+  if (UBOT_HAVE_MUJOCO) {
+    const double resting = j["engines"]["mujoco"]["penetration"]["resting_box_m"];
+    EXPECT_TRUE(resting > 0 && resting < 1e-3) << resting;
+  }
+}
+
+TEST(BenchCli, TextNamesEveryEngineAndTheRatio) {
+  const cli::Result r = run("bench --robot worm-2 --batch 2 --seconds 0.1 --repetitions 1 --peers");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(contains(r.out, "robot-steps/s"));
+  EXPECT_TRUE(contains(r.out, "ours/this"));
+  EXPECT_TRUE(contains(r.out, UBOT_HAVE_MUJOCO ? "MuJoCo 2" : "libmujoco-dev"));
+  EXPECT_TRUE(contains(r.out, UBOT_HAVE_BULLET ? "Bullet 3" : "libbullet-dev"));
+}
+
+void expectUsageError(const std::string& args, const std::string& message) {
+  const cli::Result r = run(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+  EXPECT_TRUE(contains(r.out, message)) << args << "\n" << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "one line: " << r.out;
+}
+
+TEST(BenchCli, BadOptionsGetOneLineAndExitCode2) {
+  expectUsageError("bench --batch 0", "--batch 0: allowed 1 .. 10000");
+  expectUsageError("bench --threads 0", "--threads 0: allowed 1 .. 256");
+  expectUsageError("bench --repetitions 0", "--repetitions 0: allowed 1 .. 1000");
+  expectUsageError("bench --seconds 0", "--seconds: allowed 0 < seconds <= 3600");
+  expectUsageError("bench --robot snail", "unknown robot 'snail'; allowed: worm-1 .. worm-32");
+  expectUsageError("bench --controller hop", "allowed: independent, wave, two-joint-wave");
+  expectUsageError("bench --batch many", "--batch");
+  expectUsageError("bench --module /nonexistent.json", "/nonexistent.json: cannot open");
+}
+
+}  // namespace

@@ -1,0 +1,104 @@
+// ubot bench: options, checks, and the runs, one engine after the other.
+#include "bench_command.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+#include <tbb/global_control.h>
+
+#include "commands.hpp"
+#include "ubot/catalogue.hpp"
+
+namespace tools {
+
+namespace {
+
+constexpr int kMaxBatch = 10000, kMaxThreads = 256, kMaxRepetitions = 1000;
+
+void progress(const std::string& what) {
+  if (isatty(STDERR_FILENO)) std::cerr << "ubot bench: " << what << "...\n";
+}
+
+// The module's box: the first body of the module file with a collision box.
+void setModuleBox(const ubot::ModuleDescription& d, bench::BenchCase& c) {
+  for (const std::string& name : d.body_order) {
+    const ubot::BodySpec& b = d.bodies.at(name);
+    if (!b.collides) continue;
+    c.box_mass = b.mass;
+    c.box_size = b.collision_box;
+    return;
+  }
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, BenchOptions& o) {
+  CLI::App* b = app.add_subcommand(
+      "bench", "Robot-steps per second of whole episodes in our engine, and with --peers in MuJoCo and Bullet");
+  b->footer(
+      "One robot-step is one dt step of one robot. Every engine runs the same robots with the same genes\n"
+      "(uniform in the controller's ranges, std::mt19937_64(seed)) from rest in the zero pose, one engine\n"
+      "after the other; the figure is the median over the repetitions. Details: docs/performance.md.\n"
+      "Example: ubot bench --robot worm-8 --controller two-joint-wave --batch 20 --threads 1 --seconds 10 --peers");
+  b->add_option("--robot", o.robot, kRobotHelp)->capture_default_str();
+  b->add_option("--controller", o.controller, "independent, wave or two-joint-wave")->capture_default_str();
+  b->add_option("--batch", o.batch, "Robots per episode batch (1 .. 10000)")->capture_default_str();
+  b->add_option("--threads", o.threads, "Threads for every engine (1 .. 256)")->capture_default_str();
+  b->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");
+  b->add_option("--repetitions", o.repetitions, "Timed runs of the whole batch (1 .. 1000)")->capture_default_str();
+  b->add_option("--seed", o.seed, "Seed of the random genes (std::mt19937_64)")->capture_default_str();
+  b->add_flag("--json", o.json, "Print a machine-readable record");
+  b->add_flag("--peers", o.peers, "Also run MuJoCo and Bullet (those built in)");
+  b->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
+}
+
+int runBench(const BenchOptions& o) {
+  if (o.batch < 1 || o.batch > kMaxBatch)
+    throw ubot::InputError("--batch " + std::to_string(o.batch) + ": allowed 1 .. " + std::to_string(kMaxBatch));
+  if (o.threads < 1 || o.threads > kMaxThreads)
+    throw ubot::InputError("--threads " + std::to_string(o.threads) + ": allowed 1 .. " +
+                           std::to_string(kMaxThreads));
+  if (o.repetitions < 1 || o.repetitions > kMaxRepetitions)
+    throw ubot::InputError("--repetitions " + std::to_string(o.repetitions) + ": allowed 1 .. " +
+                           std::to_string(kMaxRepetitions));
+  const ubot::ModuleDescription d =
+      ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
+  bench::BenchCase c;
+  c.seconds = o.seconds >= 0 ? o.seconds : d.episode_seconds;
+  if (!(c.seconds > 0 && c.seconds <= 3600)) throw ubot::InputError("--seconds: allowed 0 < seconds <= 3600");
+  c.controller = ubot::parseController(o.controller);
+  c.robot = ubot::buildNamedRobot(d, o.robot);
+  ubot::checkControllerFits(c.controller, c.robot);
+  c.batch = o.batch;
+  c.threads = o.threads;
+  c.repetitions = o.repetitions;
+  c.seed = o.seed;
+  c.genes = bench::uniformGenes(c.controller, c.robot, c.batch, c.seed);
+  setModuleBox(d, c);
+
+  // Every engine, ours and the peers', runs on at most this many threads.
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, c.threads);
+  std::vector<bench::EngineResult> results;
+  std::vector<bench::PeerEngine> missing;
+  progress("our engine");
+  results.push_back(bench::runOurs(c));
+  if (o.peers) {
+    progress("our penetration (an extra, untimed run)");
+    results.back().ground_depth = bench::oursGroundDepth(c);
+    for (const bench::PeerEngine& p : bench::peerEngines()) {
+      if (!p.built) {
+        missing.push_back(p);
+        continue;
+      }
+      progress(p.label);
+      results.push_back(p.run(c));
+    }
+  }
+  if (o.json)
+    printBenchJson(c, results, missing, o.peers);
+  else
+    printBenchText(c, results, missing);
+  return 0;
+}
+
+}  // namespace tools

@@ -1,0 +1,37 @@
+#pragma once
+// ubot bench: robot-steps per second of whole episodes in our engine and,
+// with --peers, in MuJoCo and Bullet (docs/performance.md).
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bench/bench_case.hpp"
+#include "bench/peers/peer_engines.hpp"
+
+namespace tools {
+
+struct BenchOptions {
+  std::string robot = "worm-8";
+  std::string controller = "two-joint-wave";
+  int batch = 20;
+  int threads = 1;
+  double seconds = -1;  // < 0: the module file's episode length
+  int repetitions = 7;
+  std::uint64_t seed = 1;
+  bool json = false;
+  bool peers = false;
+  std::string module_file;
+};
+
+void addBenchCommand(CLI::App& app, BenchOptions& o);
+int runBench(const BenchOptions& o);
+
+// The report (bench_report.cpp): `results` has ours first, then the peers
+// that ran; `missing` the peers asked for but not built.
+void printBenchText(const bench::BenchCase& c, const std::vector<bench::EngineResult>& results,
+                    const std::vector<bench::PeerEngine>& missing);
+void printBenchJson(const bench::BenchCase& c, const std::vector<bench::EngineResult>& results,
+                    const std::vector<bench::PeerEngine>& missing, bool peers);
+
+}  // namespace tools
