@@ -22,6 +22,9 @@ struct BenchCase {
   int repetitions = 7;   // timed runs of the whole batch
   std::uint64_t seed = 1;
   std::vector<double> genes;  // batch rows of geneCount() values, row-major
+  // MuJoCo's solref time constant for contacts and joint limits (s): the
+  // bench's 4 ms unless asked otherwise (--mujoco-timeconst; 0.02 is MuJoCo's own).
+  double mujoco_timeconst = 0.004;
   // The module's box (its first colliding body), for the resting-penetration figure.
   double box_mass = 0.3;                                   // kg
   engine::Vec3 box_size = engine::Vec3::Constant(0.08);    // m, full size

@@ -40,7 +40,7 @@ void BM_Worm8Batch20_Ours(benchmark::State& st) {
   }
   count(st);
 }
-BENCHMARK(BM_Worm8Batch20_Ours)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Worm8Batch20_Ours)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // Steps every robot of a peer once per iteration, with the controller's
 // targets at its own time; `Robot` has step(const double* targets).
@@ -71,7 +71,7 @@ void BM_Worm8Batch20_MuJoCo(benchmark::State& st) {
   for (int i = 0; i < kBatch; ++i) robots.push_back(std::make_unique<peers::MujocoRobot>(model));
   stepPeers(st, robots);
 }
-BENCHMARK(BM_Worm8Batch20_MuJoCo)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Worm8Batch20_MuJoCo)->UseRealTime()->Unit(benchmark::kMillisecond);
 #endif
 
 #ifdef UBOT_HAVE_BULLET
@@ -84,7 +84,7 @@ void BM_Worm8Batch20_Bullet(benchmark::State& st) {
   }
   stepPeers(st, robots);
 }
-BENCHMARK(BM_Worm8Batch20_Bullet)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Worm8Batch20_Bullet)->UseRealTime()->Unit(benchmark::kMillisecond);
 #endif
 
 }  // namespace

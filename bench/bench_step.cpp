@@ -36,6 +36,7 @@ BENCHMARK(BM_Step)
     ->Args({8, 64, 2})
     ->Args({8, 256, 2})
     ->ArgNames({"worm", "batch", "threads"})
+    ->UseRealTime()  // wall time: the 2-thread cases work on more than the calling thread
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ControllerTargets(benchmark::State& st) {

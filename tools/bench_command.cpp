@@ -49,6 +49,10 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   b->add_option("--seed", o.seed, "Seed of the random genes (std::mt19937_64)")->capture_default_str();
   b->add_flag("--json", o.json, "Print a machine-readable record");
   b->add_flag("--peers", o.peers, "Also run MuJoCo and Bullet (those built in)");
+  b->add_option("--mujoco-timeconst", o.mujoco_timeconst,
+                "MuJoCo's solref time constant for contacts and joint limits in s (MuJoCo's default: 0.02; "
+                "MuJoCo raises any below 2 dt to 2 dt)")
+      ->capture_default_str();
   b->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
 }
 
@@ -73,6 +77,9 @@ int runBench(const BenchOptions& o) {
   c.threads = o.threads;
   c.repetitions = o.repetitions;
   c.seed = o.seed;
+  if (!(o.mujoco_timeconst > 0 && o.mujoco_timeconst <= 1))
+    throw ubot::InputError("--mujoco-timeconst: allowed 0 < seconds <= 1");
+  c.mujoco_timeconst = o.mujoco_timeconst;
   c.genes = bench::uniformGenes(c.controller, c.robot, c.batch, c.seed);
   setModuleBox(d, c);
 

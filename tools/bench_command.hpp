@@ -21,6 +21,7 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   bool json = false;
   bool peers = false;
+  double mujoco_timeconst = 0.004;  // s
   std::string module_file;
 };
 

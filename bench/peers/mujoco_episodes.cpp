@@ -43,7 +43,8 @@ struct MujocoEpisode {
 }  // namespace
 
 EngineResult runMujoco(const BenchCase& c) {
-  const peers::MujocoSettings settings;
+  peers::MujocoSettings settings;
+  settings.contact_timeconst = settings.limit_timeconst = c.mujoco_timeconst;
   const peers::MujocoModel model(c.robot, settings);
   EngineResult out;
   out.engine = "mujoco";

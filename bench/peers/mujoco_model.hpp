@@ -16,8 +16,9 @@ namespace peers {
 
 struct MujocoSettings {
   // solref (time constant, damping ratio) of every contact and joint limit.
-  // MuJoCo's default 0.02 s lets an 80-mm box sink 0.4 mm; 4 ms is twice the
-  // stability floor MuJoCo itself enforces (2 dt at dt = 1 ms).
+  // With MuJoCo's default 0.02 s, an 80-mm box at rest sinks 0.11 mm, and in
+  // gaits contacts sink by centimetres. 4 ms (4.4 um at rest) is twice the
+  // floor that MuJoCo itself enforces (2 dt at dt = 1 ms).
   double contact_timeconst = 0.004, contact_dampratio = 1.0;
   double limit_timeconst = 0.004, limit_dampratio = 1.0;
   // Everything else is MuJoCo's default: solimp (0.9, 0.95, 0.001), Newton
