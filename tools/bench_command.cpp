@@ -92,6 +92,9 @@ int runBench(const BenchOptions& o) {
   if (o.peers) {
     progress("our penetration (an extra, untimed run)");
     results.back().ground_depth = bench::oursGroundDepth(c);
+    // A resting box's four bottom vertices carry m g / 4 each (docs/engine.md, tests/test_contacts.cpp).
+    results.back().resting_box_depth =
+        c.box_mass * c.robot.model.options.gravity.norm() / (4 * c.robot.model.options.contact.stiffness);
     for (const bench::PeerEngine& p : bench::peerEngines()) {
       if (!p.built) {
         missing.push_back(p);

@@ -63,7 +63,7 @@ void printBenchText(const bench::BenchCase& c, const std::vector<bench::EngineRe
       if (r.engine == "ours") line += " (box vertices below the ground, in an extra untimed run)";
       if (r.resting_box_depth)
         line += "; one " + std::to_string(static_cast<int>(std::lround(1000 * c.box_size.x()))) +
-                "-mm box at rest: " + micrometres(*r.resting_box_depth) + " (ours: 7.4 um)";
+                "-mm box at rest: " + micrometres(*r.resting_box_depth) + (r.engine == "ours" ? " (m g / 4k)" : "");
       std::printf("%s\n", line.c_str());
     }
   }

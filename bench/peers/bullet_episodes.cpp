@@ -40,8 +40,10 @@ struct BulletEpisode {
   void run(const BenchCase& c, int index) {
     std::vector<double> targets(c.robot.model.numJoints());
     const double dt = c.robot.model.options.dt;
-    for (long k = 0; k < c.steps(); ++k) {
-      ubot::controllerTargets(c.controller, c.robot, c.genesOf(index), k * dt, targets.data());
+    const double* genes = c.genesOf(index);
+    const long steps = c.steps();
+    for (long k = 0; k < steps; ++k) {
+      ubot::controllerTargets(c.controller, c.robot, genes, k * dt, targets.data());
       robot->step(targets.data());
       if (!robot->healthy()) {
         failed = true;  // frozen from here on, as our engine freezes a failed lane

@@ -22,8 +22,10 @@ struct MujocoEpisode {
     std::vector<double> targets(model.model().numJoints());
     const double dt = model.model().options.dt;
     const mjData* d = robot->data();
-    for (long k = 0; k < c.steps(); ++k) {
-      ubot::controllerTargets(c.controller, c.robot, c.genesOf(index), k * dt, targets.data());
+    const double* genes = c.genesOf(index);
+    const long steps = c.steps();
+    for (long k = 0; k < steps; ++k) {
+      ubot::controllerTargets(c.controller, c.robot, genes, k * dt, targets.data());
       robot->step(targets.data());
       if (!robot->healthy()) {
         failed = true;  // frozen from here on, as our engine freezes a failed lane
