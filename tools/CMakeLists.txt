@@ -7,6 +7,9 @@ target_sources(ubot PRIVATE evolve_command.cpp experiment.cpp experiment_reader.
                             progress.cpp run_files.cpp stats_command.cpp)
 target_link_libraries(ubot PRIVATE ubot_search TBB::tbb)
 target_compile_definitions(ubot PRIVATE UBOT_VERSION="${PROJECT_VERSION}")
+# ubot bench: our engine, and the peers that CMake found (bench/peers).
+target_sources(ubot PRIVATE bench_command.cpp bench_report.cpp)
+target_link_libraries(ubot PRIVATE ubot_bench_peers TBB::tbb)
 # The cross-check against Bullet, when CMake found it (docs/validation.md).
 if(UBOT_HAVE_BULLET)
   target_sources(ubot PRIVATE crosscheck_report.cpp)

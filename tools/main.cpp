@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench_command.hpp"
 #include "commands.hpp"
 #include "crosscheck_command.hpp"
 #include "evolve_command.hpp"
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
   tools::addEvolveCommand(app, evolve);
   tools::StatsOptions stats;
   tools::addStatsCommand(app, stats);
+  tools::BenchOptions bench;
+  tools::addBenchCommand(app, bench);
   // An unknown command word: say which ones there are.
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("crosscheck")) return tools::runCrosscheck(crosscheck);
     if (app.got_subcommand("evolve")) return tools::runEvolve(evolve);
     if (app.got_subcommand("stats")) return tools::runStats(stats);
+    if (app.got_subcommand("bench")) return tools::runBench(bench);
   } catch (const ubot::InputError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";
     return 2;
