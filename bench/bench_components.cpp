@@ -1,95 +1,97 @@
-// The parts of one lane's step, on lanes warmed into the gait: kinematics,
+// The parts of a block's step, on batches warmed into the gait: kinematics,
 // articulated-body pass, contact detection and contact forces; worm-4/8/16 at
-// batch 1 and 64 (64 lanes' workspaces, so the batch's memory traffic shows).
-// This is the one file to adapt when the per-lane engine functions change.
-//   ground contacts  applyGroundContacts: vertex depths (detection) and the implicit force law
-//   ground finish    finishGroundContacts: every touching vertex's actual force after the ABA
-//   box-box detect   bounding spheres + collideBoxes over the model's box pairs
-//   box-box contacts applySelfContacts: the detection above plus the impulses
+// batch 1 and 64. Each part runs on every block of the batch, on the
+// intermediates the last step left in the block's workspace (so a part sees
+// the contacts of a walking robot). Counted per robot: a batch of 1 still
+// computes a whole block of kLaneWidth lanes, which is what it costs.
+// This is the one file to adapt when the block functions change.
+//   ground contacts  blockGroundContacts: vertex depths (detection) and the implicit force law
+//   ground finish    blockFinishGroundContacts: every touching vertex's actual force after the ABA
+//   box-box detect   bounding spheres (all lanes) + collideBoxes in the lanes that need it
+//   box-box contacts blockSelfContacts: the detection above plus the impulses
 #include <benchmark/benchmark.h>
 
 #include <functional>
 
 #include "bench_worms.hpp"
+#include "engine/block_contacts.hpp"
+#include "engine/block_dynamics.hpp"
 #include "engine/box_box.hpp"
-#include "engine/contacts.hpp"
-#include "engine/dynamics.hpp"
-#include "engine/kinematics.hpp"
 
 namespace {
 
-using Part = std::function<void(const engine::Model&, engine::Workspace&)>;
-
-// The inputs of every part, as the step computes them before its first ABA
-// (the joint torques are the last step's, left in ws.tau).
-void prepare(const engine::Model& m, engine::Workspace& ws) {
-  engine::computePositions(m, ws.root_p, ws.root_quat, ws);
-  engine::computeVelocities(m, ws.root_twist, ws);
-  engine::applyGravity(m, ws);
-  engine::applySelfContacts(m, ws);
-  if (m.options.ground) {
-    engine::applyGroundContacts(m, ws);
-    for (int i = 0; i < m.numBodies(); ++i) ws.f_ext[i] += ws.f_ground[i];
-  }
-  engine::articulatedBodyForward(m, ws);
-}
+using engine::BlockWorkspace;
+using Part = std::function<void(const engine::Model&, BlockWorkspace&)>;
+using engine::lanes::kLaneWidth;
 
 void runPart(benchmark::State& st, const Part& part) {
   const int modules = static_cast<int>(st.range(0)), lanes = static_cast<int>(st.range(1));
   const ubot::Robot& r = bench::worm(modules);
-  std::vector<engine::Workspace> ws = bench::warmLanes(r, bench::wormGenes(r, lanes), lanes, bench::kWarmSeconds);
-  for (engine::Workspace& w : ws) prepare(r.model, w);
+  engine::BatchState s = bench::warmBatch(r, bench::wormGenes(r, lanes), lanes, bench::kWarmSeconds);
   for (auto _ : st) {
-    for (engine::Workspace& w : ws) part(r.model, w);
+    for (BlockWorkspace& w : s.scratch) part(r.model, w);
     benchmark::ClobberMemory();
   }
   st.counters["robot_calls/s"] = benchmark::Counter(static_cast<double>(st.iterations()) * lanes,
                                                     benchmark::Counter::kIsRate);
 }
 
-int boxBoxDetection(const engine::Model& m, const engine::Workspace& ws) {
+int boxBoxDetection(const engine::Model& m, const BlockWorkspace& w) {
   engine::BoxContact out[engine::kMaxBoxContacts];
   int points = 0;
+  std::vector<engine::lanes::V3> centre(m.numBoxes());
+  for (int b = 0; b < m.numBoxes(); ++b)
+    centre[b] = engine::lanes::mul(w.R[m.boxes[b].body], m.boxes[b].pose.p) + w.p[m.boxes[b].body];
   for (const auto& [ia, ib] : m.box_pairs) {
     const engine::Box& A = m.boxes[ia];
     const engine::Box& B = m.boxes[ib];
-    const engine::BoxGeom ga{ws.R[A.body] * A.pose.R, ws.R[A.body] * A.pose.p + ws.p[A.body], A.half};
-    const engine::BoxGeom gb{ws.R[B.body] * B.pose.R, ws.R[B.body] * B.pose.p + ws.p[B.body], B.half};
     const double reach = A.half.norm() + B.half.norm();
-    if ((ga.p - gb.p).squaredNorm() > reach * reach) continue;
-    points += engine::collideBoxes(ga, gb, out);
+    const auto near = engine::lanes::squaredNorm(centre[ia] - centre[ib]) <= reach * reach;
+    for (int l = 0; l < kLaneWidth; ++l) {
+      if (!near[l]) continue;
+      const engine::BoxGeom ga{engine::lanes::lane(w.R[A.body], l) * A.pose.R, engine::lanes::lane(centre[ia], l), A.half};
+      const engine::BoxGeom gb{engine::lanes::lane(w.R[B.body], l) * B.pose.R, engine::lanes::lane(centre[ib], l), B.half};
+      points += engine::collideBoxes(ga, gb, out);
+    }
   }
   return points;
 }
 
 void BM_Kinematics(benchmark::State& st) {
-  runPart(st, [](const engine::Model& m, engine::Workspace& ws) {
-    engine::computePositions(m, ws.root_p, ws.root_quat, ws);
-    engine::computeVelocities(m, ws.root_twist, ws);
+  runPart(st, [](const engine::Model& m, BlockWorkspace& w) {
+    engine::blockPositions(m, w);
+    engine::blockVelocities(m, w);
   });
 }
 void BM_ArticulatedBody(benchmark::State& st) {
-  runPart(st, [](const engine::Model& m, engine::Workspace& ws) { engine::articulatedBodyForward(m, ws); });
+  runPart(st, [](const engine::Model& m, BlockWorkspace& w) { engine::articulatedBodyForward(m, w); });
 }
 void BM_GroundContacts(benchmark::State& st) {
-  runPart(st, [](const engine::Model& m, engine::Workspace& ws) { benchmark::DoNotOptimize(engine::applyGroundContacts(m, ws)); });
+  runPart(st, [](const engine::Model& m, BlockWorkspace& w) {
+    engine::lanes::Lanes count(0.0);
+    engine::blockGroundContacts(m, w, count);
+    benchmark::DoNotOptimize(count);
+  });
 }
 void BM_GroundFinish(benchmark::State& st) {
-  runPart(st, [](const engine::Model& m, engine::Workspace& ws) {
-    benchmark::DoNotOptimize(engine::finishGroundContacts(m, ws, false));
+  runPart(st, [](const engine::Model& m, BlockWorkspace& w) {
+    benchmark::DoNotOptimize(engine::blockFinishGroundContacts(m, w, false));
   });
 }
 void BM_BoxBoxDetection(benchmark::State& st) {
-  runPart(st, [](const engine::Model& m, engine::Workspace& ws) { benchmark::DoNotOptimize(boxBoxDetection(m, ws)); });
+  runPart(st, [](const engine::Model& m, BlockWorkspace& w) { benchmark::DoNotOptimize(boxBoxDetection(m, w)); });
 }
 void BM_BoxBoxContacts(benchmark::State& st) {
-  runPart(st, [](const engine::Model& m, engine::Workspace& ws) {
-    engine::applyGravity(m, ws);  // applySelfContacts adds to f_ext: start it afresh
-    benchmark::DoNotOptimize(engine::applySelfContacts(m, ws));
+  runPart(st, [](const engine::Model& m, BlockWorkspace& w) {
+    bool live[kLaneWidth];
+    for (bool& b : live) b = true;
+    engine::blockGravity(m, w, w.f_other);  // the contacts add to f_other: start it afresh
+    engine::blockSelfContacts(m, w, live, w.f_other);
+    benchmark::DoNotOptimize(w.contacts);
   });
 }
 void BM_Gravity(benchmark::State& st) {  // what BM_BoxBoxContacts includes besides the contacts
-  runPart(st, [](const engine::Model& m, engine::Workspace& ws) { engine::applyGravity(m, ws); });
+  runPart(st, [](const engine::Model& m, BlockWorkspace& w) { engine::blockGravity(m, w, w.f_other); });
 }
 
 #define UBOT_COMPONENT(f) \

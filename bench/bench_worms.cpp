@@ -47,26 +47,4 @@ engine::BatchState warmBatch(const ubot::Robot& r, const std::vector<double>& ge
   return s;
 }
 
-std::vector<engine::Workspace> warmLanes(const ubot::Robot& r, const std::vector<double>& genes, int lanes,
-                                         double seconds) {
-  const engine::Model& m = r.model;
-  const std::size_t G = genes.size() / lanes;
-  std::vector<engine::Workspace> out(lanes, engine::Workspace(m));
-  const long steps = std::lround(seconds / m.options.dt);
-  for (int l = 0; l < lanes; ++l) {
-    engine::Workspace& ws = out[l];
-    ws.root_p = r.rest.p;
-    ws.root_quat = r.rest.quat;
-    ws.root_twist << r.rest.w, r.rest.v;
-    ws.q = r.rest.q;
-    ws.qd = r.rest.qd;
-    int contacts = 0;
-    for (long k = 0; k < steps; ++k) {
-      ubot::controllerTargets(kController, r, genes.data() + l * G, k * m.options.dt, ws.target.data());
-      engine::stepLane(m, ws, contacts);
-    }
-  }
-  return out;
-}
-
 }  // namespace bench

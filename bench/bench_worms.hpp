@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "engine/batch_state.hpp"
-#include "engine/workspace.hpp"
 #include "ubot/robot.hpp"
 
 namespace bench {
@@ -20,10 +19,5 @@ void setTargets(const ubot::Robot& r, const std::vector<double>& genes, engine::
 
 // A batch from rest in the zero pose, stepped for `seconds`.
 engine::BatchState warmBatch(const ubot::Robot& r, const std::vector<double>& genes, int batch, double seconds);
-
-// One workspace per robot holding a lane's state, stepped for `seconds` with
-// engine::stepLane: what the component benchmarks run on.
-std::vector<engine::Workspace> warmLanes(const ubot::Robot& r, const std::vector<double>& genes, int lanes,
-                                         double seconds);
 
 }  // namespace bench
