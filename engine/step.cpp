@@ -110,7 +110,7 @@ void sumForces(const Model& m, BlockWorkspace& w, const std::vector<V6>& f_other
 }
 
 // One step of the block's lanes, all in lockstep (docs/engine.md, "The step").
-void stepBlock(const Model& m, BatchState& s, int block) {
+void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
   BlockWorkspace& w = s.scratch[block];
   const int first = block * kLaneWidth, count = std::min(kLaneWidth, s.lanes - first);
   bool live[kLaneWidth];
@@ -186,7 +186,7 @@ void stepBlock(const Model& m, BatchState& s, int block) {
     if (!live[l]) continue;
     if (!ok[l]) {  // frozen at its last good state
       s.failed[first + l] = 1;
-      s.failed_step[first + l] = s.steps;
+      s.failed_step[first + l] = step_index;
       continue;
     }
     s.contact_points[first + l] += ground_points[l] + w.contacts[l];
@@ -201,14 +201,37 @@ void stepBlock(const Model& m, BatchState& s, int block) {
 void step(const Model& m, BatchState& s) {
   const int blocks = static_cast<int>(s.scratch.size());
   if (blocks == 1) {
-    stepBlock(m, s, 0);
+    stepBlock(m, s, 0, s.steps);
   } else {
     tbb::parallel_for(tbb::blocked_range<int>(0, blocks, 1), [&](const tbb::blocked_range<int>& r) {
-      for (int b = r.begin(); b < r.end(); ++b) stepBlock(m, s, b);
+      for (int b = r.begin(); b < r.end(); ++b) stepBlock(m, s, b, s.steps);
     });
   }
   s.time += m.options.dt;
   ++s.steps;
+}
+
+void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& before, const BlockHook& after) {
+  const int blocks = static_cast<int>(s.scratch.size());
+  auto run = [&](int b) {
+    const int first = b * kLaneWidth, count = std::min(kLaneWidth, s.lanes - first);
+    double t = s.time;
+    for (long k = 0; k < steps; ++k) {
+      if (before) before(first, count, k, t);
+      stepBlock(m, s, b, s.steps + k);
+      t += m.options.dt;
+      if (after) after(first, count, k, t);
+    }
+  };
+  if (blocks == 1) {
+    run(0);
+  } else {
+    tbb::parallel_for(tbb::blocked_range<int>(0, blocks, 1), [&](const tbb::blocked_range<int>& r) {
+      for (int b = r.begin(); b < r.end(); ++b) run(b);
+    });
+  }
+  for (long k = 0; k < steps; ++k) s.time += m.options.dt;
+  s.steps += steps;
 }
 
 }  // namespace engine

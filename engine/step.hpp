@@ -3,6 +3,8 @@
 // positions -> kinematics -> contacts and gravity -> joint torques ->
 // articulated-body pass -> velocities, with the root twist set so that the
 // robot's momentum changes exactly by the external impulse. Never allocates.
+#include <functional>
+
 #include "batch_state.hpp"
 
 namespace engine {
@@ -10,5 +12,14 @@ namespace engine {
 // Blocks of lanes run in parallel on oneTBB's threads (limit them with
 // tbb::global_control); results do not depend on the thread count.
 void step(const Model& m, BatchState& s);
+
+// `steps` steps of the whole batch with no synchronisation between blocks:
+// each block runs all its steps as one task (blocks in parallel), calling
+// before(first, count, k, t) ahead of its step k (0-based; t the batch time
+// then, accumulated as step() does) and after(first, count, k) behind it,
+// for its lanes [first, first + count). Each callback must touch only its
+// lanes. Same bits as `steps` calls of step() with the same inputs.
+using BlockHook = std::function<void(int first, int count, long k, double t)>;
+void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& before, const BlockHook& after);
 
 }  // namespace engine

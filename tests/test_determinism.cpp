@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "test_models.hpp"
+#include "ubot/episode.hpp"
 
 using namespace testing_models;
 
@@ -72,6 +73,37 @@ TEST(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {
   EXPECT_TRUE(sameBits(lane(wide, 37, per_lane), alone)) << "lane 37 of 64 vs alone";
   // And the lanes really differ: the test would notice a mix-up.
   EXPECT_FALSE(sameBits(lane(two_threads, 4, per_lane), alone));
+}
+
+}  // namespace
+
+namespace {
+
+// Episodes run block by block (engine::runBlocks, no per-step join) give the
+// bits of the same episodes stepped one batch step at a time (engine::step,
+// the path taken with an observer), at 1 and 2 threads.
+TEST(Determinism, BlockByBlockEpisodesEqualStepByStepEpisodes) {
+  const ubot::Robot r = ubot::buildWorm(moduleDescription(), 4);
+  const int count = 11;  // two blocks and a part, whatever the lane width
+  std::vector<double> genes;
+  for (int l = 0; l < count; ++l) genes.insert(genes.end(), {0.1 * (l % 5) - 0.2, 0.4 + 0.07 * l, 0.3 * l - 1.5});
+  const ubot::EpisodeSettings set{1.5, 0.5};
+  int observed = 0;
+  const auto stepwise = ubot::runEpisodes(r, ubot::ControllerType::Wave, genes, count, set,
+                                          [&](const BatchState&) { ++observed; });
+  EXPECT_EQ(observed, 1501);
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const auto blockwise = ubot::runEpisodes(r, ubot::ControllerType::Wave, genes, count, set);
+    for (int l = 0; l < count; ++l) {
+      ASSERT_EQ(blockwise[l].cog.size(), 3u);
+      ASSERT_EQ(stepwise[l].cog.size(), 3u);
+      EXPECT_EQ(std::memcmp(blockwise[l].cog.data(), stepwise[l].cog.data(), 3 * sizeof(ubot::CogSample)), 0)
+          << "lane " << l << ", " << threads << " threads";
+      EXPECT_EQ(blockwise[l].mean_contacts, stepwise[l].mean_contacts);
+    }
+  }
+  EXPECT_NE(stepwise[0].cog.back().x, stepwise[1].cog.back().x);  // the lanes differ
 }
 
 }  // namespace

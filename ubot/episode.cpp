@@ -30,21 +30,39 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, ControllerType c, const s
   const long steps = std::lround(set.seconds / m.options.dt);
   const long per_sample = std::max(1L, std::lround(set.sample_period / m.options.dt));
   std::vector<EpisodeResult> out(count);
-  std::vector<double> targets(m.numJoints());
-  for (long k = 1; k <= steps; ++k) {
-    const double t = s.time;
-    for (int l = 0; l < count; ++l) {
-      controllerTargets(c, r, genes.data() + l * G, t, targets.data());
-      for (int j = 0; j < m.numJoints(); ++j) s.target(j, l) = targets[j];
+  for (EpisodeResult& e : out) e.cog.reserve(steps / per_sample);
+  const int blocks = static_cast<int>(s.scratch.size());
+  std::vector<std::vector<double>> targets(blocks, std::vector<double>(m.numJoints()));
+  std::vector<engine::Workspace> kin(blocks, engine::Workspace(m));
+  const int width = engine::BatchState::kLanesPerBlock;
+  // The controller's targets for lanes [first, first + n) at time t.
+  auto setTargets = [&](int first, int n, double t) {
+    std::vector<double>& tg = targets[first / width];
+    for (int l = first; l < first + n; ++l) {
+      controllerTargets(c, r, genes.data() + l * G, t, tg.data());
+      for (int j = 0; j < m.numJoints(); ++j) s.target(j, l) = tg[j];
     }
-    engine::step(m, s);
-    if (observe) observe(s);
-    if (k % per_sample == 0)
-      for (int l = 0; l < count; ++l) {
-        engine::computeLaneKinematics(m, s, l, ws);
-        const engine::Vec3 d = engine::centerOfMass(m, ws) - cog0[l];
-        out[l].cog.push_back({d.x(), d.y()});
-      }
+  };
+  auto sample = [&](int first, int n, long k) {
+    if ((k + 1) % per_sample != 0) return;
+    engine::Workspace& ws = kin[first / width];
+    for (int l = first; l < first + n; ++l) {
+      engine::computeLaneKinematics(m, s, l, ws);
+      const engine::Vec3 d = engine::centerOfMass(m, ws) - cog0[l];
+      out[l].cog.push_back({d.x(), d.y()});
+    }
+  };
+  if (observe) {  // the whole batch after every step: one step at a time
+    for (long k = 0; k < steps; ++k) {
+      setTargets(0, count, s.time);
+      engine::step(m, s);
+      observe(s);
+      sample(0, count, k);
+    }
+  } else {  // every block runs its whole episode as one task
+    engine::runBlocks(
+        m, s, steps, [&](int first, int n, long, double t) { setTargets(first, n, t); },
+        [&](int first, int n, long k, double) { sample(first, n, k); });
   }
   for (int l = 0; l < count; ++l) {
     out[l].failed = s.failed[l] != 0;
