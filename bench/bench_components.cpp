@@ -36,10 +36,10 @@ void runPart(benchmark::State& st, const Part& part) {
                                                     benchmark::Counter::kIsRate);
 }
 
-int boxBoxDetection(const engine::Model& m, const BlockWorkspace& w) {
+int boxBoxDetection(const engine::Model& m, BlockWorkspace& w) {
   engine::BoxContact out[engine::kMaxBoxContacts];
   int points = 0;
-  std::vector<engine::lanes::V3> centre(m.numBoxes());
+  std::vector<engine::lanes::V3>& centre = w.box_centre;  // the block's own scratch: no allocation
   for (int b = 0; b < m.numBoxes(); ++b)
     centre[b] = engine::lanes::mul(w.R[m.boxes[b].body], m.boxes[b].pose.p) + w.p[m.boxes[b].body];
   for (const auto& [ia, ib] : m.box_pairs) {
