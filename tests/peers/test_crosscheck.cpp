@@ -1,7 +1,6 @@
 // The small version of the cross-check against Bullet; the tolerances and why
 // they are what they are: docs/validation.md, "In ctest".
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -15,6 +14,7 @@
 #include <set>
 #include <string>
 
+#include "../cli_runner.hpp"
 #include "bench/peers/crosscheck.hpp"
 #include "engine/model_builder.hpp"
 #include "ubot/module_description.hpp"
@@ -161,23 +161,8 @@ TEST(Crosscheck, BulletBoxContactsMatchTheAnalyticAnswers) {
 
 // --- scenario 4 and the command ----------------------------------------------
 
-struct CommandResult {
-  int code;
-  std::string out;
-};
-
-CommandResult runUbot(const std::string& args) {
-  const std::string cmd = std::string(UBOT_BINARY_DIR) + "/tools/ubot " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
 TEST(Crosscheck, GaitReportFinishesForFiveControllers) {
-  const CommandResult r = runUbot("crosscheck --robot worm-2 --controller wave --count 5 --seconds 2 --scenarios 4 --json");
+  const cli::Result r = cli::run("crosscheck --robot worm-2 --controller wave --count 5 --seconds 2 --scenarios 4 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   const auto& gaits = j.at("gaits");
@@ -186,7 +171,7 @@ TEST(Crosscheck, GaitReportFinishesForFiveControllers) {
     for (const char* k : {"ours", "ours_half", "bullet", "bullet_half"})
       EXPECT_TRUE(std::isfinite(run.at(k).get<double>())) << k;
   EXPECT_EQ(gaits.at("ours_vs_bullet").at("n").get<int>(), 5);
-  const CommandResult text = runUbot("crosscheck --robot worm-2 --controller wave --count 5 --seconds 2 --scenarios 4 --worst 2");
+  const cli::Result text = cli::run("crosscheck --robot worm-2 --controller wave --count 5 --seconds 2 --scenarios 4 --worst 2");
   ASSERT_EQ(text.code, 0) << text.out;
   EXPECT_NE(text.out.find("ours vs Bullet"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("worst agreement"), std::string::npos) << text.out;
@@ -195,7 +180,7 @@ TEST(Crosscheck, GaitReportFinishesForFiveControllers) {
 TEST(Crosscheck, BadOptionsGiveOneLineAndExitCode2) {
   for (const char* args : {"crosscheck --reference mujoco", "crosscheck --count 1", "crosscheck --scenarios 5",
                            "crosscheck --dt 0"}) {
-    const CommandResult r = runUbot(args);
+    const cli::Result r = cli::run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;
   }
