@@ -39,7 +39,7 @@ json experimentRecord(const ExperimentPlan& plan) {
   json runs = json::array();
   for (std::size_t r = 0; r < plan.runs; ++r) {
     const RunFiles f = runFiles("", r);
-    runs.push_back({{"run", r},
+    json run = {{"run", r},
                     {"seed", plan.search.seed},
                     {"stream", plan.search.stream},
                     {"rng", plan.search.stream == 0
@@ -48,7 +48,9 @@ json experimentRecord(const ExperimentPlan& plan) {
                                   "lo32(stream), hi32(stream)}"},
                     {"state", f.state},
                     {"generations", f.generations},
-                    {"results", f.results}});
+                    {"results", f.results}};
+    if (usesNovelty(plan.search.algorithm)) run["archive"] = f.archive;
+    runs.push_back(run);
   }
   json record = plan.description;
   record["format"] = kExperimentFormat;
@@ -118,18 +120,23 @@ ExperimentRunner::ExperimentRunner(ExperimentPlan plan, std::string dir, const P
       if (!state.is_object() || !state.contains("config") || state["config"] != configToJson(config))
         bad(slot->files.state + ": saved by another experiment (its search configuration differs from experiment.json)");
       // The state holds the last generation record; the earlier ones are in
-      // the generations table, which may hold one more or one fewer row.
+      // the generations table, which may hold one more or one fewer row. The
+      // archive's entries are in its table, which may hold more.
       std::vector<GenerationRecord> earlier;
       if (fs::exists(slot->files.generations))
         earlier = generationsFromCsv(readWholeFile(slot->files.generations, "generations table"),
                                      slot->files.generations);
+      std::vector<Individual> archived;
+      if (usesNovelty(config.algorithm) && fs::exists(slot->files.archive))
+        archived = archiveFromCsv(readWholeFile(slot->files.archive, "archive table"), slot->files.archive,
+                                  plan_.layout);
       try {
-        slot->run.emplace(SearchRun::restore(state, *slot->problem, earlier));
+        slot->run.emplace(SearchRun::restore(state, *slot->problem, earlier, archived));
       } catch (const std::invalid_argument& err) {
         bad(slot->files.state + ": " + err.what());
       }
-      // Rewrite the tables whole from the restored run: the generations table
-      // then holds exactly its generations, and the results match the state.
+      // Rewrite the tables whole from the restored run: they then hold
+      // exactly its rows, and a finished run has its result list.
       writeTables(slot->files, *slot->run, plan_.layout);
     }
     slots_.push_back(std::move(slot));

@@ -20,7 +20,7 @@
 namespace ubot::search {
 
 inline constexpr const char* kExperimentFormat = "ubot-evolve-experiment";
-inline constexpr int kExperimentVersion = 2;  // 2: streams, descriptors, best ever in the results
+inline constexpr int kExperimentVersion = 3;  // 2: streams, descriptors, best ever; 3: the archive table
 
 struct ExperimentPlan {
   Config search;        // run 0's; run r has search.run = r

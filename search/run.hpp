@@ -37,17 +37,21 @@ class SearchRun {
   // the initial swarm. The problem must outlive the run.
   SearchRun(const Config& config, Problem& problem);
 
-  // What save() puts of history(): every record, or only the last one for a
-  // caller that keeps the earlier ones itself (an experiment's generations
-  // table), so that the state does not grow with every generation.
-  enum class HistoryInState { all, last };
-  nlohmann::json save(HistoryInState history = HistoryInState::all) const;
-  // Rebuilds a run from save(). A state saved with HistoryInState::last needs
-  // the records it left out: the first of `earlier` are taken (extra ones are
-  // ignored). Throws std::invalid_argument if the state is malformed, was
-  // saved for a problem of another shape, or `earlier` is too short.
+  // What save() puts of the two lists that grow with the generations:
+  // everything (whole), or for a caller that keeps them in files of its own
+  // (an experiment's generations and archive tables) only the last
+  // generation record and no archive entries (tail), so that the state's
+  // size does not grow with the generations.
+  enum class StateScope { whole, tail };
+  nlohmann::json save(StateScope scope = StateScope::whole) const;
+  // Rebuilds a run from save(). A tail state needs what it left out: the
+  // first of `earlier` generation records and of `archived` entries are taken
+  // (extra ones are ignored). Throws std::invalid_argument if the state is
+  // malformed, was saved for a problem of another shape, or either list is
+  // too short.
   static SearchRun restore(const nlohmann::json& state, Problem& problem,
-                           std::span<const GenerationRecord> earlier = {});
+                           std::span<const GenerationRecord> earlier = {},
+                           std::span<const Individual> archived = {});
 
   bool done() const noexcept { return generation_ >= totalGenerations(config_); }
   // Evaluates the current positions (one Problem::evaluate call), updates

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <span>
 #include <string_view>
 #include <system_error>
 
@@ -17,7 +18,7 @@ RunFiles runFiles(const std::string& dir, std::size_t run) {
   char stem[32];
   std::snprintf(stem, sizeof stem, "run-%03zu-", run);
   const std::string base = (dir.empty() ? std::string() : dir + "/") + stem;
-  return {base + "state.json", base + "generations.csv", base + "results.csv"};
+  return {base + "state.json", base + "generations.csv", base + "results.csv", base + "archive.csv"};
 }
 
 std::string exactNumber(double x) {
@@ -47,6 +48,47 @@ T parseField(std::string_view text, const std::string& path, std::size_t line) {
   return value;
 }
 
+// Calls row(fields, line) for every whole line after the header, which must
+// read `header`; a last line without its newline (cut short by a kill during
+// its append) is left out.
+template <class Row>
+void forEachRow(const std::string& csv, const std::string& path, std::string_view header, const char* what, Row row) {
+  std::size_t start = 0;
+  std::vector<std::string_view> f;
+  for (std::size_t line = 1;; ++line) {
+    const std::size_t end = csv.find('\n', start);
+    if (end == std::string::npos) break;
+    const std::string_view text(csv.data() + start, end - start);
+    start = end + 1;
+    if (line == 1) {
+      if (text != header) throw InputError(path + ": not the " + what + " this run writes (its header differs)");
+      continue;
+    }
+    f.clear();
+    std::size_t from = 0;
+    for (std::size_t comma; (comma = text.find(',', from)) != std::string_view::npos; from = comma + 1)
+      f.push_back(text.substr(from, comma - from));
+    f.push_back(text.substr(from));
+    row(f, line);
+  }
+}
+
+std::string archiveHeader(const TableLayout& layout) {
+  std::string header = "id,objective";
+  for (const std::string& name : layout.gene_names) header += ',' + name;
+  for (std::size_t k = 1; k <= layout.behaviour_dim; ++k) header += ",b" + std::to_string(k);
+  for (const std::string& name : layout.descriptor_names) header += ',' + name;
+  return header;
+}
+
+std::string archiveRow(const Individual& ind) {
+  std::string row = std::to_string(ind.id) + ',' + exactNumber(ind.objective);
+  for (double x : ind.genes) row += ',' + exactNumber(x);
+  for (double x : ind.behaviour) row += ',' + exactNumber(x);
+  for (double x : ind.descriptors) row += ',' + exactNumber(x);
+  return row + '\n';
+}
+
 }  // namespace
 
 std::string generationsCsv(const std::vector<GenerationRecord>& history) {
@@ -57,21 +99,7 @@ std::string generationsCsv(const std::vector<GenerationRecord>& history) {
 
 std::vector<GenerationRecord> generationsFromCsv(const std::string& csv, const std::string& path) {
   std::vector<GenerationRecord> records;
-  std::size_t start = 0;
-  for (std::size_t line = 1;; ++line) {
-    const std::size_t end = csv.find('\n', start);
-    if (end == std::string::npos) break;  // no line, or one cut short
-    const std::string_view text(csv.data() + start, end - start);
-    start = end + 1;
-    if (line == 1) {
-      if (text != kGenerationsHeader) throw InputError(path + ": not a generations table (header differs)");
-      continue;
-    }
-    std::vector<std::string_view> f;
-    std::size_t from = 0;
-    for (std::size_t comma; (comma = text.find(',', from)) != std::string_view::npos; from = comma + 1)
-      f.push_back(text.substr(from, comma - from));
-    f.push_back(text.substr(from));
+  forEachRow(csv, path, kGenerationsHeader, "generations table", [&](const auto& f, std::size_t line) {
     if (f.size() != 8) throw InputError(path + ":" + std::to_string(line) + ": expected 8 fields");
     GenerationRecord r;
     r.generation = parseField<std::size_t>(f[0], path, line);
@@ -83,8 +111,35 @@ std::vector<GenerationRecord> generationsFromCsv(const std::string& csv, const s
     r.species = parseField<std::size_t>(f[6], path, line);
     r.failed = parseField<std::size_t>(f[7], path, line);
     records.push_back(r);
-  }
+  });
   return records;
+}
+
+std::string archiveCsv(std::span<const Individual> entries, const TableLayout& layout) {
+  std::string csv = archiveHeader(layout) + '\n';
+  for (const Individual& ind : entries) csv += archiveRow(ind);
+  return csv;
+}
+
+std::vector<Individual> archiveFromCsv(const std::string& csv, const std::string& path, const TableLayout& layout) {
+  const std::size_t genes = layout.gene_names.size(), dim = layout.behaviour_dim;
+  const std::size_t fields = 2 + genes + dim + layout.descriptor_names.size();
+  std::vector<Individual> entries;
+  forEachRow(csv, path, archiveHeader(layout), "archive table", [&](const auto& f, std::size_t line) {
+    if (f.size() != fields)
+      throw InputError(path + ":" + std::to_string(line) + ": expected " + std::to_string(fields) + " fields");
+    Individual ind;
+    ind.id = parseField<std::uint64_t>(f[0], path, line);
+    ind.objective = parseField<double>(f[1], path, line);
+    ind.failed = false;
+    std::vector<double>* parts[] = {&ind.genes, &ind.behaviour, &ind.descriptors};
+    const std::size_t sizes[] = {genes, dim, layout.descriptor_names.size()};
+    std::size_t c = 2;
+    for (int p = 0; p < 3; ++p)
+      for (std::size_t k = 0; k < sizes[p]; ++k) parts[p]->push_back(parseField<double>(f[c++], path, line));
+    entries.push_back(std::move(ind));
+  });
+  return entries;
 }
 
 std::vector<Individual> resultList(const SearchRun& run) {
@@ -125,16 +180,33 @@ std::string resultsCsv(const std::vector<Individual>& results, const TableLayout
 
 void writeTables(const RunFiles& files, const SearchRun& run, const TableLayout& layout) {
   writeFileAtomically(files.generations, generationsCsv(run.history()));
-  writeFileAtomically(files.results, resultsCsv(resultList(run), layout, run.config().pso.particles));
+  if (usesNovelty(run.config().algorithm)) writeFileAtomically(files.archive, archiveCsv(run.archive().entries(), layout));
+  if (run.done())
+    writeFileAtomically(files.results, resultsCsv(resultList(run), layout, run.config().pso.particles));
 }
 
 void saveRun(const RunFiles& files, const SearchRun& run, const TableLayout& layout) {
-  writeFileAtomically(files.state, run.save(SearchRun::HistoryInState::last).dump() + "\n");
-  if (run.history().size() == 1)
-    writeFileAtomically(files.generations, generationsCsv(run.history()));
+  const std::vector<GenerationRecord>& history = run.history();
+  const bool first = history.size() == 1;
+  if (usesNovelty(run.config().algorithm)) {
+    const std::vector<Individual>& entries = run.archive().entries();
+    if (first) {
+      writeFileAtomically(files.archive, archiveCsv(entries, layout));
+    } else {
+      std::string rows;  // this generation's additions
+      for (std::size_t i = history[history.size() - 2].archive_size; i < entries.size(); ++i)
+        rows += archiveRow(entries[i]);
+      if (!rows.empty()) appendToFile(files.archive, rows);
+    }
+  }
+  writeFileAtomically(files.state, run.save(SearchRun::StateScope::tail).dump() + "\n");
+  // Before the last row: a generations table that is complete implies a result list.
+  if (run.done())
+    writeFileAtomically(files.results, resultsCsv(resultList(run), layout, run.config().pso.particles));
+  if (first)
+    writeFileAtomically(files.generations, generationsCsv(history));
   else
-    appendToFile(files.generations, generationRow(run.history().back()));
-  writeFileAtomically(files.results, resultsCsv(resultList(run), layout, run.config().pso.particles));
+    appendToFile(files.generations, generationRow(history.back()));
 }
 
 }  // namespace ubot::search

@@ -1,9 +1,10 @@
 #pragma once
 // The files one run of an experiment writes in its directory, and their
-// contents: the saved state (everything needed to resume), the per-generation
-// table and the result list, both CSV made from the state alone so that they
-// always agree with it.
+// contents: the saved state, the per-generation table and the novelty
+// archive's table (together everything needed to resume), and the result
+// list of a finished run; the CSV tables hold exact numbers.
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,26 +16,14 @@ namespace ubot::search {
 inline constexpr std::size_t kMaxRuns = 1000;  // run-000 .. run-999
 
 struct RunFiles {
-  std::string state, generations, results;
+  std::string state, generations, results, archive;
 };
-// Paths in dir ("" for bare names): run-007-state.json, run-007-generations.csv, run-007-results.csv.
+// Paths in dir ("" for bare names): run-007-state.json, run-007-generations.csv,
+// run-007-results.csv, run-007-archive.csv (bsb-pso and the hybrid only).
 RunFiles runFiles(const std::string& dir, std::size_t run);
 
 // Shortest text that reads back as the same double ("nan", "inf", "-inf" for the specials).
 std::string exactNumber(double x);
-
-// generation,evaluations,best_objective,archive_size,mean_sparseness,threshold,species,failed
-std::string generationsCsv(const std::vector<GenerationRecord>& history);
-// The records of a generations table, read back exactly; whole lines only, so
-// a row cut short by a kill during its append is left out. InputError naming
-// the file when a whole line is malformed.
-std::vector<GenerationRecord> generationsFromCsv(const std::string& csv, const std::string& path);
-
-// The run's result list, best objective first (stable): BSB-PSO the archive;
-// OB-PSO and SPSO the final personal bests; the hybrid both (the archive is
-// frozen in its objective phase); and always the best individual ever
-// evaluated. Failed and duplicate (same id) entries left out.
-std::vector<Individual> resultList(const SearchRun& run);
 
 // What a run's tables need besides the run: column names and sizes.
 struct TableLayout {
@@ -43,17 +32,42 @@ struct TableLayout {
   std::vector<std::string> descriptor_names;  // Problem::descriptorNames()
 };
 
+// generation,evaluations,best_objective,archive_size,mean_sparseness,threshold,species,failed
+std::string generationsCsv(const std::vector<GenerationRecord>& history);
+// The records of a generations table, read back exactly; whole lines only, so
+// a row cut short by a kill during its append is left out. InputError naming
+// the file when a whole line is malformed.
+std::vector<GenerationRecord> generationsFromCsv(const std::string& csv, const std::string& path);
+
+// The novelty archive in arrival order, one appended row per entry, exact:
+// id,objective,<gene names>,b1..bD,<descriptor names>. Read back whole lines
+// only (a row cut short by a kill is left out); InputError naming the file
+// when a whole line is malformed.
+std::string archiveCsv(std::span<const Individual> entries, const TableLayout& layout);
+std::vector<Individual> archiveFromCsv(const std::string& csv, const std::string& path, const TableLayout& layout);
+
+// The run's result list, best objective first (stable): BSB-PSO the archive;
+// OB-PSO and SPSO the final personal bests; the hybrid both (the archive is
+// frozen in its objective phase); and always the best individual ever
+// evaluated. Failed and duplicate (same id) entries left out.
+std::vector<Individual> resultList(const SearchRun& run);
+
+
 // rank,id,generation,objective,<gene names>,b1..bD,<descriptor names>
 std::string resultsCsv(const std::vector<Individual>& results, const TableLayout& layout, std::size_t particles);
 
-// After a generation: writes the state (with only the last generation
-// record, HistoryInState::last) atomically, appends that record to the
-// generations table (created with its first row) and fsyncs it, then writes
-// the result list atomically. The table therefore holds the state's
-// generations, or one fewer after a kill between the two.
+// After a generation, in this order: appends the generation's archive
+// additions to the archive table (bsb-pso, hybrid), writes the state
+// (StateScope::tail) atomically, when the run is done writes the result
+// list atomically, and appends the generation record to the generations
+// table (so a complete table implies a result list). Each append is fsynced and the tables are created with their
+// first generation, so the cost of a save does not grow with the
+// generations. After a kill the archive table holds at least the state's
+// entries and the generations table the state's generations or one fewer.
 void saveRun(const RunFiles& files, const SearchRun& run, const TableLayout& layout);
-// The two tables whole, from the run (on resume: the generations table then
-// holds exactly the restored run's generations).
+// The tables whole, from the run: generations, archive, and the result list
+// once the run is done (on resume: the tables then hold exactly the restored
+// run's rows).
 void writeTables(const RunFiles& files, const SearchRun& run, const TableLayout& layout);
 
 }  // namespace ubot::search

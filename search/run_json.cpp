@@ -16,7 +16,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kFormat = "ubot-search-run";
-constexpr int kVersion = 3;  // 2: descriptors; 3: the archive's window counters and floor, history_from
+constexpr int kVersion = 4;  // 2: descriptors; 3: archive window counters, floor, history_from; 4: entries_from
 
 json doublesToJson(const std::vector<double>& values) {
   json out = json::array();
@@ -122,13 +122,14 @@ std::string indexed(const char* name, std::size_t i) {
 
 }  // namespace
 
-json SearchRun::save(HistoryInState saved_history) const {
+json SearchRun::save(StateScope scope) const {
   json pbests = json::array();
   for (const Individual& ind : swarm_.pbest) pbests.push_back(individualToJson(ind));
+  const std::size_t entries_from = scope == StateScope::tail ? archive_.entries().size() : 0;
   json archive = json::array();
-  for (const Individual& ind : archive_.entries()) archive.push_back(individualToJson(ind));
-  const std::size_t history_from =
-      saved_history == HistoryInState::last && !history_.empty() ? history_.size() - 1 : 0;
+  for (std::size_t i = entries_from; i < archive_.entries().size(); ++i)
+    archive.push_back(individualToJson(archive_.entries()[i]));
+  const std::size_t history_from = scope == StateScope::tail && !history_.empty() ? history_.size() - 1 : 0;
   json history = json::array();
   for (std::size_t i = history_from; i < history_.size(); ++i) history.push_back(recordToJson(history_[i]));
 
@@ -151,7 +152,8 @@ json SearchRun::save(HistoryInState saved_history) const {
         {"pbest", pbests},
         {"pbest_fitness", doublesToJson(swarm_.pbest_fitness)}}},
       {"archive",
-       {{"entries", archive},
+       {{"entries_from", entries_from},
+        {"entries", archive},
         {"threshold", toHexString(archive_.threshold())},
         {"floor", toHexString(archive_.floor())},
         {"threshold_set", archive_.thresholdSet()},
@@ -165,7 +167,8 @@ json SearchRun::save(HistoryInState saved_history) const {
   };
 }
 
-SearchRun SearchRun::restore(const json& state, Problem& problem, std::span<const GenerationRecord> earlier) {
+SearchRun SearchRun::restore(const json& state, Problem& problem, std::span<const GenerationRecord> earlier,
+                             std::span<const Individual> earlier_entries) {
   if (!state.is_object() || state.value("format", std::string()) != kFormat)
     throw std::invalid_argument(std::string("run state: 'format' must be \"") + kFormat + "\"");
   if (valueAt<int>(state, "version", "") != kVersion)
@@ -207,7 +210,16 @@ SearchRun SearchRun::restore(const json& state, Problem& problem, std::span<cons
   const json& archive = at(state, "archive", "");
   const json& entries = at(archive, "entries", "archive.");
   if (!entries.is_array()) throw std::invalid_argument("run state: 'archive.entries' must be an array");
-  std::vector<Individual> archived;
+  const std::size_t entries_from = valueAt<std::size_t>(archive, "entries_from", "archive.");
+  if (earlier_entries.size() < entries_from)
+    throw std::invalid_argument("run state: its archive starts at entry " + std::to_string(entries_from) +
+                                " but only " + std::to_string(earlier_entries.size()) +
+                                " earlier entries were given");
+  std::vector<Individual> archived(earlier_entries.begin(),
+                                   earlier_entries.begin() + static_cast<std::ptrdiff_t>(entries_from));
+  for (const Individual& ind : archived)
+    if (ind.failed || ind.genes.size() != genes || ind.behaviour.size() != dim || ind.descriptors.size() != descriptors)
+      throw std::invalid_argument("run state: an earlier archive entry has another shape than the problem's");
   for (std::size_t i = 0; i < entries.size(); ++i)
     archived.push_back(individualFromJson(entries[i], indexed("archive.entries", i), genes, dim, descriptors));
   ArchiveCounters counters;

@@ -23,8 +23,8 @@ void addEvolveCommand(CLI::App& app, EvolveArguments& a) {
   a.command = c;
   c->footer(
       "Writes in DIR: experiment.json, and per run run-NNN-generations.csv (per generation: best distance so far,\n"
-      "archive, sparseness), run-NNN-results.csv (genes, behaviour, distance, best first) and run-NNN-state.json\n"
-      "(the saved state). Every generation is saved: after a crash or Ctrl-C, 'ubot evolve --resume DIR' continues\n"
+      "archive, sparseness), run-NNN-archive.csv (bsb-pso, hybrid: the novelty archive), run-NNN-state.json (the\n"
+      "saved state) and, when the run ends, run-NNN-results.csv (genes, behaviour, distance, best first). Every generation is saved: after a crash or Ctrl-C, 'ubot evolve --resume DIR' continues\n"
       "and ends with the same files as an uninterrupted run. Details: docs/experiments.md.\n"
       "Example: ubot evolve --robot worm-8 --controller wave --algorithm bsb-pso --behaviour 1 --particles 20 "
       "--generations 500 --runs 30 --seed 1 --out bsb-b1");

@@ -72,7 +72,7 @@ TEST(Experiment, RunsEveryRunToTheEndAndWritesItsFiles) {
   ExperimentRunner runner = started(plan(Algorithm::bsb_pso, 3), dir);
   runner.evolve(2);
   const auto files = filesOf(dir);
-  EXPECT_EQ(files.size(), 1u + 3u * 3u);  // experiment.json, and per run state, generations, results
+  EXPECT_EQ(files.size(), 1u + 3u * 4u);  // experiment.json, and per run state, generations, results, archive
   for (const RunOutcome& o : runner.outcomes()) {
     EXPECT_TRUE(o.done);
     EXPECT_EQ(o.generations, 12u);
@@ -90,6 +90,42 @@ TEST(Experiment, RunsEveryRunToTheEndAndWritesItsFiles) {
   EXPECT_EQ(state["history_from"], 11);
   EXPECT_EQ(state["history"].size(), 1u);
   EXPECT_EQ(generationsFromCsv(files.at("run-000-generations.csv"), "run 0").size(), 12u);
+  // Nor the archive, which its table holds, exactly.
+  EXPECT_TRUE(state["archive"]["entries"].empty());
+  const std::vector<Individual> archived =
+      archiveFromCsv(files.at("run-000-archive.csv"), "run 0", plan(Algorithm::bsb_pso, 3).layout);
+  const std::vector<Individual>& entries = runner.run(0).archive().entries();
+  ASSERT_EQ(archived.size(), entries.size());
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    EXPECT_EQ(archived[i].id, entries[i].id);
+    EXPECT_EQ(archived[i].genes, entries[i].genes);
+    EXPECT_EQ(archived[i].behaviour, entries[i].behaviour);
+    EXPECT_EQ(archived[i].objective, entries[i].objective);
+  }
+  EXPECT_EQ(record["runs"][0]["archive"], "run-000-archive.csv");
+}
+
+// A save costs the same late in a run as early: the state does not grow and
+// the result list, which does, is written once, when the run ends.
+TEST(Experiment, SavesDoNotGrowWithTheGenerations) {
+  const std::string dir = freshDir("flat");
+  ExperimentPlan p = plan(Algorithm::bsb_pso, 1);
+  p.search.generations = 40;
+  ExperimentRunner runner = started(p, dir);
+  std::vector<std::size_t> state_bytes, entries;
+  std::vector<bool> results_seen;
+  ExperimentHooks hooks;
+  hooks.generation_saved = [&](std::size_t, double) {
+    state_bytes.push_back(fs::file_size(dir + "/run-000-state.json"));
+    entries.push_back(runner.run(0).archive().entries().size());
+    results_seen.push_back(fs::exists(dir + "/run-000-results.csv"));
+  };
+  runner.evolve(1, hooks);
+  ASSERT_EQ(state_bytes.size(), 40u);
+  ASSERT_GT(entries.back(), entries[1] + 10);  // each entry is > 200 bytes of JSON
+  EXPECT_LT(state_bytes.back(), state_bytes[1] + 200);
+  for (std::size_t g = 0; g + 1 < results_seen.size(); ++g) EXPECT_FALSE(results_seen[g]) << g;
+  EXPECT_TRUE(results_seen.back());
 }
 
 TEST(Experiment, StoppedAndResumedGivesTheBytesOfAnUninterruptedOne) {
@@ -117,6 +153,13 @@ TEST(Experiment, StoppedAndResumedGivesTheBytesOfAnUninterruptedOne) {
       std::ofstream(table0, std::ios::trunc) << rows;
       if (std::filesystem::exists(cut + "/run-001-generations.csv"))
         std::ofstream(cut + "/run-001-generations.csv", std::ios::app) << "9,120,-0.5";
+      // A kill between an archive append and its state leaves rows the state
+      // does not know, perhaps the last one cut short: resume drops them.
+      const std::string archive0 = cut + "/run-000-archive.csv";
+      if (std::filesystem::exists(archive0)) {
+        const std::string text = readWholeFile(archive0, "test");
+        std::ofstream(archive0, std::ios::app) << text.substr(text.rfind('\n', text.size() - 2) + 1) << "77,1.5,0.25";
+      }
       const nlohmann::json stored = readExperimentRecord(cut);
       checkRecordMatches(stored, p, cut + "/experiment.json");
       ExperimentRunner resumed(p, cut, sphereFactory(), ExperimentRunner::Mode::resume);

@@ -94,6 +94,31 @@ TEST(SaveRestore, ArchiveRulesMidWindowAreBitIdentical) {
   }
 }
 
+// A tail state holds neither the earlier generation records nor the archive:
+// its size stays flat while the archive grows, and with both lists given back
+// it restores the whole run.
+TEST(SaveRestore, TailStateStaysSmallAndRestoresWithItsLists) {
+  const Config c = configFor(Algorithm::bsb_pso);
+  auto problem = rastriginWithBehaviour();
+  SearchRun run(c, problem);
+  run.step();
+  const std::size_t early = run.save(SearchRun::StateScope::tail).dump().size();
+  const std::size_t early_entries = run.archive().entries().size();
+  for (int g = 0; g < 20; ++g) run.step();
+  ASSERT_GT(run.archive().entries().size(), early_entries + 10);  // each entry is > 200 bytes of JSON
+  const json tail = run.save(SearchRun::StateScope::tail);
+  EXPECT_TRUE(tail["archive"]["entries"].empty());
+  EXPECT_EQ(tail["archive"]["entries_from"], run.archive().entries().size());
+  EXPECT_LT(tail.dump().size(), early + 200) << "the state grew with the archive";
+  std::vector<Individual> archived = run.archive().entries();
+  archived.push_back(archived.front());  // extra entries (a kill after an append) are ignored
+  auto fresh_problem = rastriginWithBehaviour();
+  const SearchRun resumed = SearchRun::restore(tail, fresh_problem, run.history(), archived);
+  EXPECT_EQ(resumed.save().dump(), run.save().dump());
+  archived.resize(run.archive().entries().size() - 1);
+  EXPECT_THROW(SearchRun::restore(tail, fresh_problem, run.history(), archived), std::invalid_argument);
+}
+
 TEST(RunState, RestoreRejectsAnotherProblemShape) {
   auto problem = rastriginWithBehaviour();
   SearchRun r(configFor(Algorithm::bsb_pso), problem);
