@@ -7,7 +7,9 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "search/file_io.hpp"
 #include "ubot/catalogue.hpp"
+#include "ubot/gait_strip.hpp"
 #include "ubot/patterns.hpp"
 
 namespace tools {
@@ -25,6 +27,11 @@ void addClassifyCommand(CLI::App& app, ClassifyOptions& o) {
   c->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");
   c->add_flag("--json", o.json, "Print {\"pattern\": name, \"features\": {name: number}}");
   c->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
+  c->add_option("--strip", o.strip,
+                "Also write the gait's snapshot strip (SVG: three views at equally spaced instants and the COG path; "
+                "it shows nothing of the classification)");
+  c->add_option("--strip-frames", o.strip_frames, "Instants in the strip")->capture_default_str()->check(
+      CLI::Range(1, 40));
 }
 
 int runClassify(const ClassifyOptions& o) {
@@ -37,6 +44,13 @@ int runClassify(const ClassifyOptions& o) {
   const std::vector<double> genes = parseNumberList(o.genes, "--genes");
   const ubot::FitnessOracle oracle(std::move(robot), c, {seconds, d.sample_period});
   const ubot::GaitPattern g = ubot::classifyGaits(oracle, genes, 1).front();
+  if (!o.strip.empty()) {
+    ubot::StripOptions so;
+    so.frames = o.strip_frames;
+    so.title = oracle.robot().name + ", " + ubot::controllerName(c) + " controller, genes " + o.genes;
+    const ubot::Trajectory t = ubot::sampleTrajectory(oracle.robot(), c, genes.data(), oracle.settings());
+    ubot::search::writeFileAtomically(o.strip, ubot::drawGaitStripSvg(t, so));
+  }
   const std::vector<ubot::NamedFeature> features = ubot::namedFeatures(g.features);
   if (o.json) {
     nlohmann::json j;

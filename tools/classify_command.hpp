@@ -13,6 +13,8 @@ struct ClassifyOptions {
   double seconds = -1;     // < 0: the module file's episode length
   bool json = false;
   std::string module_file;
+  std::string strip;       // SVG file for the gait's snapshot strip; "": none
+  int strip_frames = 10;
 };
 
 void addClassifyCommand(CLI::App& app, ClassifyOptions& o);

@@ -7,6 +7,8 @@ add_library(ubot_robots
   robot.cpp
   catalogue.cpp
   drawing.cpp
+  gait_strip.cpp
+  svg_geometry.cpp
   export_mjcf.cpp
   export_urdf.cpp
   controller.cpp
