@@ -10,6 +10,7 @@ add_library(ubot_search
   experiment_stats.cpp
   file_io.cpp
   hexfloat.cpp
+  kmedoids.cpp
   novelty_archive.cpp
   problem.cpp
   random.cpp
