@@ -20,6 +20,7 @@ add_library(ubot_robots
   motion_features.cpp
   patterns.cpp
   pattern_census.cpp
+  pattern_clusters.cpp
 )
 target_include_directories(ubot_robots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ubot_robots PUBLIC ubot_engine ubot_search PRIVATE nlohmann_json::nlohmann_json TBB::tbb)

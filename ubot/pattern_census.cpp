@@ -27,8 +27,10 @@ ExperimentPatterns experimentPatterns(const std::string& dir, std::size_t top) {
     std::vector<double> genes;
     for (const std::vector<double>& g : run.top_genes) genes.insert(genes.end(), g.begin(), g.end());
     if (!run.top_genes.empty())
-      for (const GaitPattern& g : classifyGaits(oracle, genes, static_cast<int>(run.top_genes.size())))
+      for (const GaitPattern& g : classifyGaits(oracle, genes, static_cast<int>(run.top_genes.size()))) {
         r.results.push_back(g.pattern);
+        r.features.push_back(g.features);
+      }
     for (Pattern p : all)
       if (p != Pattern::None && std::find(r.results.begin(), r.results.end(), p) != r.results.end())
         r.distinct.push_back(p);

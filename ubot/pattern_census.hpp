@@ -13,6 +13,7 @@ namespace ubot {
 struct RunPatterns {
   std::size_t run = 0;
   std::vector<Pattern> results;   // per top result, best first
+  std::vector<MotionFeatures> features;  // per top result, the features its class came from
   std::vector<Pattern> distinct;  // the distinct classes among them but `none`, in vocabulary order
 };
 
