@@ -1,16 +1,17 @@
 // ubot stats: compares experiments written by ubot evolve (docs/experiments.md,
 // "Comparing experiments"): best distance, generations to a threshold,
-// diversity of each run's best results, and the three two-sample tests.
+// diversity of each run's best results, the three two-sample tests, and with
+// --patterns the rule patterns per run.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 
-#include "search/experiment_comparison.hpp"
 #include "search/file_io.hpp"
 #include "stats_command.hpp"
 #include "ubot/oracle_problem.hpp"
+#include "ubot/stats_report.hpp"
 
 namespace tools {
 
@@ -32,6 +33,11 @@ void addStatsCommand(CLI::App& app, StatsOptions& o) {
                 "Behaviour space (1-4) in which diversity is measured, the same for every experiment")
       ->capture_default_str();
   c->add_option("--csv", o.csv, "Also write the figures to this CSV file (experiment,other,run,statistic,value)");
+  c->add_flag("--patterns", o.patterns,
+              "Also count the distinct rule patterns ('none' not counted) among each run's best --top results, "
+              "as ubot patterns does. Off by default because it re-simulates every one of those results: about "
+              "0.1 s each for 10 s episodes of worm-8 (14 s for two experiments of 3 runs at --top 20, against "
+              "0.03 s without)");
 }
 
 namespace {
@@ -55,23 +61,26 @@ std::string pValue(double p) {
 int runStats(const StatsOptions& o) {
   if (o.space < 1 || o.space > 4) throw ubot::InputError("--space " + std::to_string(o.space) + ": allowed 1, 2, 3, 4");
   const search::DiversitySpace space{ubot::behaviourColumnPrefix(o.space), "behaviour " + std::to_string(o.space)};
-  const search::ExperimentComparison comparison = search::compareExperiments(o.dirs, o.threshold, o.top, space);
+  const ubot::StatsReport report = ubot::statsReport(o.dirs, o.threshold, o.top, space, o.patterns);
+  const search::ExperimentComparison& comparison = report.comparison;
   const std::string t = fixed(o.threshold, 2);
   int w = 10;  // width of the experiment column
   for (const std::string& dir : o.dirs) w = std::max(w, static_cast<int>(dir.size()));
-  std::printf("%-*s %-8s %4s  %-18s %8s  %10s %9s %9s  %9s\n", w, "experiment", "alg", "runs", "best distance (m)",
-              "median", ("reach " + t).c_str(), "gens mean", "(reached)", "diversity");
-  for (const search::ExperimentFigures& f : comparison.experiments) {
+  std::printf("%-*s %-8s %4s  %-18s %8s  %10s %9s %9s  %9s%s\n", w, "experiment", "alg", "runs", "best distance (m)",
+              "median", ("reach " + t).c_str(), "gens mean", "(reached)", "diversity", o.patterns ? "  patterns" : "");
+  for (std::size_t e = 0; e < comparison.experiments.size(); ++e) {
+    const search::ExperimentFigures& f = comparison.experiments[e];
     const std::size_t n = f.best.size();
     const stats::ReachSummary& reach = f.reach_summary;
     char runs[32];
     std::snprintf(runs, sizeof runs, "%zu", n);
     char reached[32];
     std::snprintf(reached, sizeof reached, "%zu/%zu", reach.reached, n);
-    std::printf("%-*s %-8s %4s  %-18s %8s  %10s %9s %9s  %9s\n", w, f.summary.dir.c_str(), f.summary.algorithm.c_str(),
+    const std::string patterns = o.patterns ? "  " + fixed(ubot::meanPatternCount(report.patterns[e]), 2) : "";
+    std::printf("%-*s %-8s %4s  %-18s %8s  %10s %9s %9s  %9s%s\n", w, f.summary.dir.c_str(), f.summary.algorithm.c_str(),
                 runs, (fixed(f.best_mean, 4) + " ± " + fixed(f.best_sd, 4)).c_str(), fixed(f.best_median, 4).c_str(),
                 reached, n > 0 ? fixed(reach.mean_counting_budget, 1).c_str() : "n/a",
-                fixed(reach.mean_of_reached, 1).c_str(), fixed(f.diversity_mean, 4).c_str());
+                fixed(reach.mean_of_reached, 1).c_str(), fixed(f.diversity_mean, 4).c_str(), patterns.c_str());
     if (n < f.summary.runs.size())
       std::printf("  (%zu of %zu runs incomplete, left out)\n", f.summary.runs.size() - n, f.summary.runs.size());
   }
@@ -83,6 +92,16 @@ int runStats(const StatsOptions& o) {
   }
   std::printf("\ndiversity: mean pairwise distance of each run's top %d results in the %s space\n", o.top,
               space.label.c_str());
+  if (o.patterns) {
+    std::printf("\npatterns: distinct rule classes ('none' not counted) among each run's top %d results\n", o.top);
+    for (const ubot::ExperimentPatterns& p : report.patterns) {
+      std::printf("  %s: mean %s; runs with 0 / 1 / 2 / 3 / >3 patterns: %d / %d / %d / %d / %d; per run:",
+                  p.dir.c_str(), fixed(ubot::meanPatternCount(p), 2).c_str(), p.runs_with[0], p.runs_with[1],
+                  p.runs_with[2], p.runs_with[3], p.runs_with[4]);
+      for (const ubot::RunPatterns& r : p.runs) std::printf(" %zu", r.distinct.size());
+      std::printf("\n");
+    }
+  }
   if (!comparison.pairs.empty()) {
     std::printf("\nbest distance, two-sided p-values (unpaired tests: each experiment draws its own runs):\n"
                 "%-*s %-*s %10s %10s %14s\n", w, "experiment", w, "other", "Student t", "Welch t", "Mann-Whitney U");
@@ -97,7 +116,7 @@ int runStats(const StatsOptions& o) {
     }
   }
   if (!o.csv.empty()) {
-    search::writeFileAtomically(o.csv, search::comparisonCsv(comparison));
+    search::writeFileAtomically(o.csv, ubot::statsCsv(report));
     std::printf("\nwrote %s\n", o.csv.c_str());
   }
   return 0;

@@ -1,6 +1,6 @@
 #pragma once
 // ubot stats: compares experiments written by ubot evolve
-// (search/experiment_comparison.hpp does the work).
+// (ubot/stats_report.hpp does the work).
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -13,6 +13,7 @@ struct StatsOptions {
   int top = 20;            // results per run in the diversity figure
   int space = 1;           // behaviour space of the diversity figure
   std::string csv;
+  bool patterns = false;   // also count each run's rule patterns (re-simulates its top results)
 };
 
 void addStatsCommand(CLI::App& app, StatsOptions& o);

@@ -21,6 +21,7 @@ add_library(ubot_robots
   patterns.cpp
   pattern_census.cpp
   pattern_clusters.cpp
+  stats_report.cpp
 )
 target_include_directories(ubot_robots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ubot_robots PUBLIC ubot_engine ubot_search PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
