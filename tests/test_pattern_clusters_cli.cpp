@@ -56,6 +56,11 @@ TEST(PatternClustersCli, EveryResultInOneClusterBesideTheUnchangedClasses) {
     EXPECT_LE(x["distinctive"].size(), 3u);
   }
   EXPECT_EQ(in_clusters, results);
+  for (const auto& [name, n] : j["experiments"][0]["frequency"].items()) {
+    int over_clusters = 0;  // the rule classes split over the clusters, none lost
+    for (const auto& x : c["clusters"]) over_clusters += x["classes"].value(name, 0);
+    EXPECT_EQ(over_clusters, n.get<int>()) << name;
+  }
   for (const auto& g : c["gaits"]) {
     EXPECT_GE(g["cluster"].get<int>(), 1);
     EXPECT_LE(g["cluster"].get<int>(), k);

@@ -18,11 +18,12 @@ using cli::run;
 
 constexpr int kRuns = 3, kTop = 4;
 
-std::string tinyExperiment() {
-  const std::string dir = std::string(UBOT_BINARY_DIR) + "/stats-count-tests/tiny";
+std::string smallExperiment() {
+  const std::string dir = std::string(UBOT_BINARY_DIR) + "/stats-count-tests/small";
   fs::remove_all(dir);
   fs::create_directories(fs::path(dir).parent_path());
-  const cli::Result r = run("evolve --robot worm-2 --controller wave --seconds 1 --particles 4 --generations 2 --runs " +
+  // worm-8 for 5 s travels far enough that some runs have a pattern (seed 5: 0, 1, 1).
+  const cli::Result r = run("evolve --robot worm-8 --controller wave --seconds 5 --particles 4 --generations 2 --runs " +
                             std::to_string(kRuns) + " --seed 5 --algorithm bsb-pso --out " + dir);
   EXPECT_EQ(r.code, 0) << r.out;
   return dir;
@@ -51,7 +52,7 @@ std::map<std::string, std::string> csvRows(const std::string& csv) {
 }
 
 TEST(StatsPatternsCli, CountsAgreeWithPatternsAndAddUpInTheCsv) {
-  const std::string dir = tinyExperiment();
+  const std::string dir = smallExperiment();
   const std::string top = " --top " + std::to_string(kTop);
   const std::string csv = dir + "-stats.csv";
   const cli::Result r = run("stats " + dir + top + " --patterns --csv " + csv);
@@ -67,6 +68,7 @@ TEST(StatsPatternsCli, CountsAgreeWithPatternsAndAddUpInTheCsv) {
     total += static_cast<double>(n);
     EXPECT_EQ(rows.at("patterns," + std::to_string(run["run"].get<int>())), std::to_string(n));
   }
+  EXPECT_GT(total, 0) << "no run with a pattern: the agreement below would only be of zeros";
   EXPECT_DOUBLE_EQ(std::stod(rows.at("patterns_mean")), total / kRuns);
   int runs = 0;
   for (const char* bin : {"0", "1", "2", "3", "more_than_3"}) {
