@@ -13,7 +13,7 @@ struct PatternsOptions {
   int top = 20;  // results per run
   bool json = false;
   bool clusters = false;  // also cluster all classified results (ubot/pattern_clusters.hpp)
-  int kmax = 8;           // largest k tried
+  int kmax = 8;           // largest k tried (ubot::kDefaultMaxClusters)
 };
 
 void addPatternsCommand(CLI::App& app, PatternsOptions& o);
