@@ -32,7 +32,7 @@ TEST(ClassifyCli, JsonHasPatternAndFeatures) {
                                           "sidewinding", "circling", "undulating",   "other"};
   EXPECT_NE(std::find(names.begin(), names.end(), j["pattern"].get<std::string>()), names.end());
   ASSERT_TRUE(j["features"].is_object());
-  EXPECT_EQ(j["features"].size(), 22u);
+  EXPECT_EQ(j["features"].size(), 25u);
   for (const auto& [name, value] : j["features"].items()) EXPECT_TRUE(std::isfinite(value.get<double>())) << name;
   // The distance is sim's distance.
   const auto sim = nlohmann::json::parse(run("sim --robot worm-4 --controller wave --genes -0.3,1.2,0.9 --seconds 3 --json").out);

@@ -70,12 +70,14 @@ TEST(MotionFeatures, RollingEndOverEndCountsTheTurns) {
   EXPECT_NEAR(f.heading_turns, 0, kExact);
   EXPECT_NEAR(f.distance, 0.3 * kSeconds, kExact);
   EXPECT_LT(f.lateral_ratio, 0.1);
+  EXPECT_NEAR(f.straightness, 1, kExact);
+  EXPECT_NEAR(f.path_turns, 0, kExact);
   EXPECT_EQ(ubot::classifyPattern(f), Pattern::RollingLoop);
 }
 
 TEST(MotionFeatures, RollingBroadsideIsLateralRolling) {
   // Along y, rolling about its own long axis and so travelling sideways (+x).
-  const double turns = 2;
+  const double turns = 3;
   const auto f = ubot::motionFeatures(synthetic(rigidChain(kY, -kY, turns, kResting, 0.2 * kX)));
   EXPECT_NEAR(f.roll_turns, turns, kExact);
   EXPECT_NEAR(std::abs(f.body_axis_turns), turns, kExact);  // the axis is the body's own
@@ -84,7 +86,7 @@ TEST(MotionFeatures, RollingBroadsideIsLateralRolling) {
 }
 
 TEST(MotionFeatures, ScrewingAboutTheTravelAxisIsLateralRolling) {
-  const double turns = -2;  // the sign is the sense of turning
+  const double turns = -3;  // the sign is the sense of turning
   const auto f = ubot::motionFeatures(synthetic(rigidChain(kX, kX, turns, kResting, 0.1 * kX)));
   EXPECT_NEAR(f.twist_turns, turns, kExact);
   EXPECT_NEAR(std::abs(f.body_axis_turns), std::abs(turns), kExact);  // the body axis lies along the travel
@@ -115,7 +117,25 @@ TEST(MotionFeatures, CircleRecoversLapsAndRadius) {
   EXPECT_NEAR(f.path_length, 2 * kPi * radius * laps, 1e-3);  // chords of the 50 Hz samples
   EXPECT_NEAR(f.distance, 0, kExact);
   EXPECT_NEAR(f.roll_turns, 0, kExact);
+  // The path every 0.5 s: 20 chords, each turning 2 pi laps / 20 from the last.
+  EXPECT_NEAR(f.path_turns, laps * 19.0 / 20.0, kExact);
+  EXPECT_NEAR(f.path_steadiness, 1.0, kExact);
+  EXPECT_NEAR(f.straightness, 0.0, kExact);
   EXPECT_EQ(ubot::classifyPattern(f), Pattern::Circling);
+}
+
+TEST(MotionFeatures, GoingAndComingBackIsNoTurnAndNoTravel) {
+  // 5 s along +x at 0.2 m/s, then 5 s back: the path reverses once.
+  const auto f = ubot::motionFeatures(synthetic([&](int b, double t) {
+    const double x = 0.2 * (t <= 5 ? t : 10 - t);
+    return ubot::BoxPose{kResting + Vec3(x + chainOffset(b), 0, 0), Quat::Identity()};
+  }));
+  EXPECT_NEAR(f.distance, 0, kExact);
+  EXPECT_NEAR(f.path_length, 2.0, kExact);
+  EXPECT_NEAR(f.straightness, 0, kExact);
+  EXPECT_NEAR(f.path_turns, 0, kExact);      // a reversal has no sense of turning
+  EXPECT_NEAR(f.path_steadiness, 0, kExact);
+  EXPECT_EQ(ubot::classifyPattern(f), Pattern::None);
 }
 
 TEST(MotionFeatures, StandingStillIsNone) {

@@ -21,6 +21,9 @@ constexpr double kContactHeight = 0.005;     // m: a box touches the ground when
 constexpr double kFallAngle = std::numbers::pi / 3;  // rad: 60 degrees from vertical is a fall
 constexpr double kFallWindow = 2.0;          // s: the end of the episode where falls are counted
 constexpr double kMaxRadius = 1000.0;        // m: the turning radius of a path that does not turn
+constexpr double kPathPeriod = 0.5;          // s: the COG path's sampling for its shape (slower than a gait's wobble)
+constexpr double kMinPathStep = 0.005;       // m: shorter steps of that path have no direction
+constexpr double kMaxPathTurn = std::numbers::pi / 2;  // rad: a sharper change of course is no turn
 constexpr double kDegenerateAxis = 1e-9;     // relative eigenvalue gap below which the body axis is kept
 constexpr double kTinySpread = 1e-12;        // m^2: a spread of the box centres below which it is kept too
 constexpr double kTwoPi = 2 * std::numbers::pi;
@@ -133,6 +136,38 @@ double fittedRadius(const std::vector<Vec3>& c) {
   return std::min(std::sqrt(r2), kMaxRadius);
 }
 
+struct PathShape {
+  double straightness, turns, steadiness;
+};
+
+// The COG path every kPathPeriod: net over path length, and the sums of the
+// angles between successive step directions, signed (changes of course
+// sharper than kMaxPathTurn left out) and unsigned.
+PathShape pathShape(const std::vector<Vec3>& c, double dt) {
+  const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(kPathPeriod / dt)));
+  std::vector<Vec3> p;
+  for (std::size_t k = 0; k < c.size(); k += stride) p.push_back(c[k]);
+  if ((c.size() - 1) % stride != 0) p.push_back(c.back());
+  double length = 0, signed_sum = 0, unsigned_sum = 0;
+  Vec3 last = Vec3::Zero();
+  bool have_last = false;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const Vec3 step = p[i] - p[i - 1];
+    length += step.norm();
+    if (step.norm() < kMinPathStep) continue;
+    if (have_last) {
+      const double angle = std::atan2(last.x() * step.y() - last.y() * step.x(), last.dot(step));
+      if (std::abs(angle) <= kMaxPathTurn) signed_sum += angle;  // more is a reversal, of no sense of turning
+      unsigned_sum += std::abs(angle);
+    }
+    last = step;
+    have_last = true;
+  }
+  const double net = (p.back() - p.front()).norm();
+  return {length > 0 ? net / length : 1.0, signed_sum / kTwoPi,
+          unsigned_sum > 0 ? std::abs(signed_sum) / unsigned_sum : 1.0};
+}
+
 }  // namespace
 
 std::vector<NamedFeature> namedFeatures(const MotionFeatures& f) {
@@ -157,7 +192,10 @@ std::vector<NamedFeature> namedFeatures(const MotionFeatures& f) {
           {"contact_duty_max", "1", f.contact_duty_max},
           {"final_tilt", "rad", f.final_tilt},
           {"fall_fraction", "1", f.fall_fraction},
-          {"turning_radius", "m", f.turning_radius}};
+          {"turning_radius", "m", f.turning_radius},
+          {"straightness", "1", f.straightness},
+          {"path_turns", "turns", f.path_turns},
+          {"path_steadiness", "1", f.path_steadiness}};
 }
 
 MotionFeatures motionFeatures(const Trajectory& tr) {
@@ -266,6 +304,10 @@ MotionFeatures motionFeatures(const Trajectory& tr) {
   f.fall_fraction = static_cast<double>(fallen) / static_cast<double>(window);
 
   f.turning_radius = fittedRadius(cog);
+  const PathShape shape = pathShape(cog, (S.back().t - S.front().t) / static_cast<double>(K - 1));
+  f.straightness = shape.straightness;
+  f.path_turns = shape.turns;
+  f.path_steadiness = shape.steadiness;
   return f;
 }
 

@@ -32,6 +32,9 @@ struct MotionFeatures {
   double final_tilt = 0;          // rad, the mean "up" axis' angle from vertical at the end
   double fall_fraction = 0;       // 1, fraction of the last kFallWindow s with that angle above kFallAngle
   double turning_radius = 0;      // m, radius of the circle fitted to the COG path (capped at kMaxRadius)
+  double straightness = 0;        // 1, distance / length of the COG path sampled every kPathPeriod
+  double path_turns = 0;          // turns, signed turning of that path's direction (one lap of a circle is 1)
+  double path_steadiness = 0;     // 1, |path_turns| / its unsigned total: 1 when the path always turns one way
 };
 
 struct NamedFeature {

@@ -28,27 +28,48 @@ std::string patternName(Pattern p) {
 }
 
 // The rules in order; the first that holds gives the class (docs/patterns.md).
-Pattern classifyPattern(const MotionFeatures& f) {
+Pattern classifyPatternFirstRules(const MotionFeatures& f) {
+  constexpr double kFirstRollingTurns = 1.0, kFirstCirclingTurns = 0.75;
   const double roll = std::abs(f.roll_turns), twist = std::abs(f.twist_turns);
-  const bool moved = f.distance >= kMinDistance;
-  // 1-2. Rolling: end over end along the body is a loop; about the travel
-  // axis, or across the travel with the body broadside, is lateral rolling.
-  if (std::max(roll, twist) >= kRollingTurns) {
+  if (std::max(roll, twist) >= kFirstRollingTurns) {
     if (twist > roll || f.lateral_ratio >= kSidewaysRatio) return Pattern::LateralRolling;
     return Pattern::RollingLoop;
   }
-  // 3. Circling: the boxes' heading turns.
-  if (std::abs(f.heading_turns) >= kCirclingTurns) return Pattern::Circling;
-  // 4. No net travel.
-  if (!moved) return Pattern::None;
-  // 5. Travelling while lying fallen.
+  if (std::abs(f.heading_turns) >= kFirstCirclingTurns) return Pattern::Circling;
+  if (f.distance < kMinDistance) return Pattern::None;
   if (f.fall_fraction > kFallenFraction) return Pattern::Other;
-  // 6. Sideways travel without rolling.
   if (f.lateral_ratio >= kSidewaysRatio) return Pattern::Sidewinding;
-  // 7. A vertical body wave that lifts the COG.
   if (f.vertical_wave >= std::max(f.lateral_wave, kMinWave) && f.height_amplitude >= kMinHeightAmplitude)
     return Pattern::Caterpillar;
-  // 8. A horizontal body wave.
+  if (f.lateral_wave > f.vertical_wave && f.lateral_wave >= kMinWave) return Pattern::Undulating;
+  return Pattern::Other;
+}
+
+Pattern classifyPattern(const MotionFeatures& f) {
+  // 1. The path turns steadily one way round a circle wider than the
+  // distance that counts as travel (a whole lap ends where it began).
+  if (std::abs(f.path_turns) >= kCirclingPathTurns && f.path_steadiness >= kMinSteadiness &&
+      f.turning_radius >= kMinDistance)
+    return Pattern::Circling;
+  // 2. No net travel (a thrashing body's boxes may turn a lot in place).
+  if (f.distance < kMinDistance) return Pattern::None;
+  // 3. Head and tail held together: the worm has closed into a loop.
+  if (f.loop_fraction >= kLoopFraction) return Pattern::RollingLoop;
+  // 4. A winding path that does not circle: irregular motion.
+  if (f.straightness < kMinStraightness) return Pattern::Other;
+  // 5-6. Rolling over and over: about the body or the travel axis (or
+  // broadside) is lateral rolling, else end over end along the body.
+  const double roll = std::abs(f.roll_turns), lateral = std::max(std::abs(f.twist_turns), std::abs(f.body_axis_turns));
+  if (std::max(roll, lateral) >= kRollingTurns)
+    return lateral > roll || f.lateral_ratio >= kSidewaysRatio ? Pattern::LateralRolling : Pattern::RollingLoop;
+  // 7. Travelling while lying fallen.
+  if (f.fall_fraction > kFallenFraction) return Pattern::Other;
+  // 8. Sideways travel without rolling.
+  if (f.lateral_ratio >= kSidewaysRatio) return Pattern::Sidewinding;
+  // 9. A vertical body wave that lifts the COG.
+  if (f.vertical_wave >= std::max(f.lateral_wave, kMinWave) && f.height_amplitude >= kMinHeightAmplitude)
+    return Pattern::Caterpillar;
+  // 10. A horizontal body wave.
   if (f.lateral_wave > f.vertical_wave && f.lateral_wave >= kMinWave) return Pattern::Undulating;
   return Pattern::Other;
 }
