@@ -129,6 +129,12 @@ int runPatterns(const PatternsOptions& o) {
     for (std::size_t p = 0; p < all.size(); ++p) std::printf(" %s %d", ubot::patternName(all[p]).c_str(), e.frequency[p]);
     std::printf("\n");
   }
+  if (!o.json && found.size() > 1) {
+    std::printf("\ndistinct patterns per run, two-sided Mann-Whitney U (normal approximation):\n");
+    for (const ubot::PatternCountTest& t : ubot::patternCountTests(found))
+      std::printf("  %s (mean %.2f) vs %s (mean %.2f): U %.1f, p %.4f\n", found[t.a].dir.c_str(), t.mean_a,
+                  found[t.b].dir.c_str(), t.mean_b, t.test.u, t.test.p);
+  }
   if (!o.clusters) {
     if (o.json) std::cout << j.dump(2) << "\n";
     return 0;

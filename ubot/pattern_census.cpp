@@ -41,4 +41,25 @@ ExperimentPatterns experimentPatterns(const std::string& dir, std::size_t top) {
   return out;
 }
 
+namespace {
+
+std::vector<double> patternCounts(const ExperimentPatterns& e) {
+  std::vector<double> n;
+  for (const RunPatterns& r : e.runs) n.push_back(static_cast<double>(r.distinct.size()));
+  return n;
+}
+
+}  // namespace
+
+std::vector<PatternCountTest> patternCountTests(const std::vector<ExperimentPatterns>& experiments) {
+  std::vector<PatternCountTest> out;
+  for (std::size_t a = 0; a < experiments.size(); ++a)
+    for (std::size_t b = a + 1; b < experiments.size(); ++b) {
+      const std::vector<double> x = patternCounts(experiments[a]), y = patternCounts(experiments[b]);
+      if (x.size() < 2 || y.size() < 2) continue;
+      out.push_back({a, b, search::stats::mean(x), search::stats::mean(y), search::stats::mannWhitneyU(x, y)});
+    }
+  return out;
+}
+
 }  // namespace ubot

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "patterns.hpp"
+#include "search/stats.hpp"
 
 namespace ubot {
 
@@ -29,5 +30,16 @@ struct ExperimentPatterns {
 // oracle from experiment.json's options, and classifies each complete run's
 // best `top` results.
 ExperimentPatterns experimentPatterns(const std::string& dir, std::size_t top);
+
+// Distinct patterns per run, compared between two experiments: their means
+// and the two-sided Mann–Whitney U test (normal approximation, ties and
+// continuity corrected; search/stats.hpp).
+struct PatternCountTest {
+  std::size_t a = 0, b = 0;         // indices into the experiments given
+  double mean_a = 0, mean_b = 0;
+  search::stats::MannWhitney test{};
+};
+// Every pair of experiments with at least two complete runs each, in order.
+std::vector<PatternCountTest> patternCountTests(const std::vector<ExperimentPatterns>& experiments);
 
 }  // namespace ubot
