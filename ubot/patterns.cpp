@@ -27,22 +27,31 @@ std::string patternName(Pattern p) {
   return "other";
 }
 
-// The rules in order; the first that holds gives the class (docs/patterns.md).
-Pattern classifyPatternFirstRules(const MotionFeatures& f) {
-  constexpr double kFirstRollingTurns = 1.0, kFirstCirclingTurns = 0.75;
-  const double roll = std::abs(f.roll_turns), twist = std::abs(f.twist_turns);
-  if (std::max(roll, twist) >= kFirstRollingTurns) {
-    if (twist > roll || f.lateral_ratio >= kSidewaysRatio) return Pattern::LateralRolling;
-    return Pattern::RollingLoop;
-  }
-  if (std::abs(f.heading_turns) >= kFirstCirclingTurns) return Pattern::Circling;
-  if (f.distance < kMinDistance) return Pattern::None;
+namespace {
+
+// The rules both sets end with, for a robot that travels without rolling:
+// lying fallen, sideways, a vertical body wave that lifts the COG, a
+// horizontal body wave, or none of these.
+Pattern travellingPattern(const MotionFeatures& f) {
   if (f.fall_fraction > kFallenFraction) return Pattern::Other;
   if (f.lateral_ratio >= kSidewaysRatio) return Pattern::Sidewinding;
   if (f.vertical_wave >= std::max(f.lateral_wave, kMinWave) && f.height_amplitude >= kMinHeightAmplitude)
     return Pattern::Caterpillar;
   if (f.lateral_wave > f.vertical_wave && f.lateral_wave >= kMinWave) return Pattern::Undulating;
   return Pattern::Other;
+}
+
+}  // namespace
+
+// The rules in order; the first that holds gives the class (docs/patterns.md).
+Pattern classifyPatternFirstRules(const MotionFeatures& f) {
+  constexpr double kFirstRollingTurns = 1.0, kFirstCirclingTurns = 0.75;
+  const double roll = std::abs(f.roll_turns), twist = std::abs(f.twist_turns);
+  if (std::max(roll, twist) >= kFirstRollingTurns)
+    return twist > roll || f.lateral_ratio >= kSidewaysRatio ? Pattern::LateralRolling : Pattern::RollingLoop;
+  if (std::abs(f.heading_turns) >= kFirstCirclingTurns) return Pattern::Circling;
+  if (f.distance < kMinDistance) return Pattern::None;
+  return travellingPattern(f);
 }
 
 Pattern classifyPattern(const MotionFeatures& f) {
@@ -62,16 +71,8 @@ Pattern classifyPattern(const MotionFeatures& f) {
   const double roll = std::abs(f.roll_turns), lateral = std::max(std::abs(f.twist_turns), std::abs(f.body_axis_turns));
   if (std::max(roll, lateral) >= kRollingTurns)
     return lateral > roll || f.lateral_ratio >= kSidewaysRatio ? Pattern::LateralRolling : Pattern::RollingLoop;
-  // 7. Travelling while lying fallen.
-  if (f.fall_fraction > kFallenFraction) return Pattern::Other;
-  // 8. Sideways travel without rolling.
-  if (f.lateral_ratio >= kSidewaysRatio) return Pattern::Sidewinding;
-  // 9. A vertical body wave that lifts the COG.
-  if (f.vertical_wave >= std::max(f.lateral_wave, kMinWave) && f.height_amplitude >= kMinHeightAmplitude)
-    return Pattern::Caterpillar;
-  // 10. A horizontal body wave.
-  if (f.lateral_wave > f.vertical_wave && f.lateral_wave >= kMinWave) return Pattern::Undulating;
-  return Pattern::Other;
+  // 7-11.
+  return travellingPattern(f);
 }
 
 std::vector<GaitPattern> classifyGaits(const FitnessOracle& oracle, std::span<const double> genes, int count) {
