@@ -8,6 +8,15 @@ file(GLOB UBOT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_
 if(NOT UBOT_HAVE_MUJOCO)
   list(FILTER UBOT_TEST_SOURCES EXCLUDE REGEX "/test_export_mujoco\\.cpp$")
 endif()
+# The browser test needs headless Chromium (Debian: chromium-headless-shell or
+# chromium) and libpng to read its screenshots.
+find_program(UBOT_CHROMIUM NAMES chromium-headless-shell chromium chromium-browser)
+find_package(PNG QUIET)
+if(NOT UBOT_CHROMIUM OR NOT PNG_FOUND)
+  message(STATUS "Chromium or libpng NOT found (Debian: chromium-headless-shell, libpng-dev): "
+                 "test_report_browser is not built")
+  list(FILTER UBOT_TEST_SOURCES EXCLUDE REGEX "/test_report_browser\\.cpp$")
+endif()
 foreach(src IN LISTS UBOT_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
@@ -16,6 +25,10 @@ foreach(src IN LISTS UBOT_TEST_SOURCES)
                                              UBOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(name STREQUAL "test_export_mujoco")
     target_link_libraries(${name} PRIVATE mujoco::mujoco)
+  endif()
+  if(name STREQUAL "test_report_browser")
+    target_link_libraries(${name} PRIVATE PNG::PNG)
+    target_compile_definitions(${name} PRIVATE UBOT_CHROMIUM="${UBOT_CHROMIUM}")
   endif()
   if(name STREQUAL "test_bench_cli")  # which peers `ubot bench --peers` must run, and MuJoCo's version
     target_compile_definitions(${name} PRIVATE UBOT_HAVE_MUJOCO=$<BOOL:${UBOT_HAVE_MUJOCO}>

@@ -6,6 +6,8 @@ target_sources(ubot PRIVATE draw_command.cpp export_command.cpp)
 target_sources(ubot PRIVATE evolve_command.cpp interrupt.cpp progress.cpp stats_command.cpp)
 # ubot classify: locomotion patterns of gaits (docs/patterns.md).
 target_sources(ubot PRIVATE classify_command.cpp patterns_command.cpp)
+# ubot report and ubot view: HTML pages of a study and of one gait (docs/report.md).
+target_sources(ubot PRIVATE report_command.cpp view_command.cpp)
 target_link_libraries(ubot PRIVATE ubot_search)
 # ubot bench: our engine, and the peers that CMake found (bench/, bench/peers).
 target_sources(ubot PRIVATE bench_command.cpp)

@@ -8,6 +8,7 @@
 #include "crosscheck_command.hpp"
 #include "evolve_command.hpp"
 #include "patterns_command.hpp"
+#include "report_command.hpp"
 #include "stats_command.hpp"
 #include "ubot/module_description.hpp"
 
@@ -32,6 +33,10 @@ int main(int argc, char** argv) {
   tools::addClassifyCommand(app, classify);
   tools::PatternsOptions patterns;
   tools::addPatternsCommand(app, patterns);
+  tools::ReportOptions report;
+  tools::addReportCommand(app, report);
+  tools::ViewOptions view;
+  tools::addViewCommand(app, view);
   tools::BenchOptions bench;
   tools::addBenchCommand(app, bench);
   // An unknown command word: say which ones there are.
@@ -66,6 +71,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("stats")) return tools::runStats(stats);
     if (app.got_subcommand("classify")) return tools::runClassify(classify);
     if (app.got_subcommand("patterns")) return tools::runPatterns(patterns);
+    if (app.got_subcommand("report")) return tools::runReport(report);
+    if (app.got_subcommand("view")) return tools::runView(view);
     if (app.got_subcommand("bench")) return tools::runBench(bench);
   } catch (const ubot::InputError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";

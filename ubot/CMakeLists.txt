@@ -25,6 +25,15 @@ add_library(ubot_robots
   pattern_clusters.cpp
   stats_report.cpp
 )
+# ubot report and ubot view: self-contained HTML pages (docs/report.md).
+target_sources(ubot_robots PRIVATE
+  trajectory_encoding.cpp
+  trajectory_csv.cpp
+  report_figures.cpp
+  web_page.cpp
+  gait_view.cpp
+  html_report.cpp
+)
 target_include_directories(ubot_robots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ubot_robots PUBLIC ubot_engine ubot_search PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
 # The controllers feed the step: compiled, like the engine, with
