@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 // this; an empty canvas, or a page's background, is at 0.
 constexpr double kMinStdDev = 8.0;
 constexpr int kPageWidth = 1200, kPageHeight = 2600;  // CSS px, device scale 1
-constexpr int kVirtualMs = 4000;                      // the page's virtual time before it is read
+constexpr int kVirtualMs = 500;  // virtual time before the page is read: it is ready when its scripts end
 
 std::string output(const std::string& cmd) {
   FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
@@ -96,13 +97,16 @@ double greyStdDev(const Image& im, int x0, int y0, int w, int h) {
 }
 
 // Every area drawn and not blank; and, as a control that the check can
-// fail, the empty page below the last area is blank.
-void expectDrawn(const std::string& page, const std::string& dir, int width, int height) {
+// fail, the empty page below the last area is blank. `dom_hash` "": the
+// replay plays while the DOM is read (each software-rendered frame is slow,
+// so the report is read paused and the view playing).
+void expectDrawn(const std::string& page, const std::string& dir, int width, int height, const std::string& dom_hash) {
   const std::string url = "file://" + page;
-  const Body b = renderedBody(url, dir + "/profile-dom", width, height);
+  const Body b = renderedBody(url + dom_hash, dir + "/profile-dom", width, height);
   EXPECT_EQ(b.ready, "true") << page;
   EXPECT_EQ(b.errors, "") << page;
   ASSERT_TRUE(b.areas.is_object()) << page;
+  fs::create_directories(dir);
   const std::string png = dir + "/" + fs::path(page).stem().string() + ".png";
   fs::remove(png);
   output(chromium(dir + "/profile-shot", width, height) + " --screenshot=" + png + " '" + url + "#t=1'");
@@ -135,8 +139,12 @@ TEST(ReportBrowser, ReportAndViewDrawWithoutErrors) {
   const cli::Result v = cli::run("view --robot worm-4 --controller wave --genes -0.3,1.2,0.9 --seconds 2 --out " + dir +
                                  "/view.html");
   ASSERT_EQ(v.code, 0) << v.out;
-  expectDrawn(dir + "/report.html", dir, kPageWidth, kPageHeight);
-  expectDrawn(dir + "/view.html", dir, 1000, 800);
+  // The two pages in two browsers at once: most of the time is Chromium starting.
+  auto report = std::async(std::launch::async, [&] {
+    expectDrawn(dir + "/report.html", dir + "/report", kPageWidth, kPageHeight, "#t=0.5");
+  });
+  expectDrawn(dir + "/view.html", dir + "/view", 1000, 800, "");
+  report.get();
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libbullet-dev libmujoco-dev
   librsvg2-bin
+  libjs-three libjs-chart.js chromium-headless-shell libpng-dev
 )
 
 missing=()

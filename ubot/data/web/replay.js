@@ -49,12 +49,13 @@ var UbotReplay = (function () {
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xf4f6f8);
+    this.scene.fog = new THREE.Fog(0xf4f6f8, 4, 12);  // the far ground fades instead of ending in an edge
     this.camera = new THREE.PerspectiveCamera(40, w / h, 0.01, 200);
     this.camera.up.set(0, 0, 1);  // the engine's world: z up
     this.controls = new THREE.OrbitControls(this.camera, this.renderer.domElement);
     this.controls.enableDamping = false;
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8890a0, 0.75));
-    this.sun = new THREE.DirectionalLight(0xffffff, 0.6);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8890a0, 0.55));
+    this.sun = new THREE.DirectionalLight(0xffffff, 0.5);
     this.sun.castShadow = true;
     this.sun.shadow.mapSize.set(1024, 1024);
     this.scene.add(this.sun);
@@ -87,18 +88,14 @@ var UbotReplay = (function () {
     for (var s = 0; s < d.n; s++)
       for (var c = 0; c < 2; c++) { lo[c] = Math.min(lo[c], d.cog[3 * s + c]); hi[c] = Math.max(hi[c], d.cog[3 * s + c]); }
     var cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
-    var size = 2 * Math.ceil(0.5 * Math.max(hi[0] - lo[0], hi[1] - lo[1]) + 1.5);
-    var ground = new THREE.Mesh(new THREE.PlaneGeometry(size, size),
-                                new THREE.MeshLambertMaterial({ color: 0xe8e6df }));
-    ground.position.set(cx, cy, d.ground - 0.0005);
+    var size = 2 * Math.ceil(0.5 * Math.max(hi[0] - lo[0], hi[1] - lo[1]) + 4);
+    // The grid is a texture on the ground, not lines: a line that crosses the
+    // camera's near plane is dropped whole by some WebGL back ends (SwiftShader).
+    var ground = new THREE.Mesh(new THREE.PlaneBufferGeometry(size, size),
+                                new THREE.MeshLambertMaterial({ map: this.gridTexture(size) }));
+    ground.position.set(cx, cy, d.ground);
     ground.receiveShadow = true;
     world.add(ground);
-    [[size / 0.25, 0xb8b8b8], [size, 0x8a8a8a]].forEach(function (g) {
-      var grid = new THREE.GridHelper(size, g[0], g[1], g[1]);
-      grid.rotation.x = Math.PI / 2;  // GridHelper lies in x-z; ours is the x-y ground
-      grid.position.set(cx, cy, d.ground + (g[1] === 0x8a8a8a ? 0.0004 : 0.0002));
-      world.add(grid);
-    });
     this.boxes = [];
     var edgeMaterial = new THREE.LineBasicMaterial({ color: 0x222222 });
     for (var b = 0; b < d.boxes; b++) {
@@ -111,11 +108,11 @@ var UbotReplay = (function () {
     }
     var trail = new Float32Array(3 * d.n);
     for (s = 0; s < d.n; s++) {
-      trail[3 * s] = d.cog[3 * s]; trail[3 * s + 1] = d.cog[3 * s + 1]; trail[3 * s + 2] = d.ground + 0.001;
+      trail[3 * s] = d.cog[3 * s]; trail[3 * s + 1] = d.cog[3 * s + 1]; trail[3 * s + 2] = d.ground + 0.003;
     }
     var tg = new THREE.BufferGeometry();
     tg.setAttribute('position', new THREE.BufferAttribute(trail, 3));
-    this.trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: 0x111111 }));
+    this.trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: 0xc01010 }));
     world.add(this.trail);
     this.scene.add(world);
     this.world = world;
@@ -126,6 +123,26 @@ var UbotReplay = (function () {
     this.controls.update();
     this.follow = c0.clone();
     this.setTime(0);
+  };
+
+  // One metre of ground per tile: lines every 0.25 m, darker on the metre.
+  Replay.prototype.gridTexture = function (size) {
+    var px = 256, canvas = document.createElement('canvas');
+    canvas.width = canvas.height = px;
+    var g = canvas.getContext('2d');
+    g.fillStyle = '#e9e7e1';
+    g.fillRect(0, 0, px, px);
+    for (var i = 0; i < 4; i++) {
+      g.fillStyle = i === 0 ? '#8c8c8c' : '#bdbbb5';
+      var w = i === 0 ? 4 : 2, at = i * px / 4;
+      g.fillRect(at, 0, w, px);
+      g.fillRect(0, at, px, w);
+    }
+    var tex = new THREE.CanvasTexture(canvas);
+    tex.wrapS = tex.wrapT = THREE.RepeatWrapping;
+    tex.repeat.set(size, size);
+    tex.anisotropy = this.renderer.capabilities.getMaxAnisotropy();
+    return tex;
   };
 
   // Poses of sample floor(t·rate), the trail up to it, the camera moved with the COG.
@@ -163,12 +180,12 @@ var UbotReplay = (function () {
   // Advances with the clock while playing, looping at the end.
   Replay.prototype.start = function () {
     var self = this, last = null;
+    this.controls.addEventListener('change', function () { if (!self.playing) self.renderer.render(self.scene, self.camera); });
     function frame(now) {
+      // Paused, nothing moves: the camera's own changes redraw (below).
       if (last !== null && self.playing) {
         var t = self.time + self.speed * (now - last) / 1000;
         self.setTime(t > self.data.duration ? 0 : t);
-      } else {
-        self.render();
       }
       last = now;
       requestAnimationFrame(frame);
