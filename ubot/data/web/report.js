@@ -1,7 +1,9 @@
 // `ubot report`: the study's plots (Chart.js) and the best gaits' replay.
 (function () {
   'use strict';
+  var start = performance.now();
   var data = JSON.parse(document.getElementById('ubot-data').textContent);
+  var parsed = performance.now();
   var fig = data.figures, exps = fig.experiments;
   var PALETTE = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#bcbd22',
                  '#7f7f7f'];
@@ -166,6 +168,11 @@
     });
   })();
 
+  var plotted = performance.now();
   UbotReplay.attach(data.replays);
+  // Where the drawing time goes, in ms: for docs/report.md's figures.
+  document.body.setAttribute('data-timings', JSON.stringify({
+    scripts_start: Math.round(start), parse: Math.round(parsed - start), plots: Math.round(plotted - parsed),
+    replay: Math.round(performance.now() - plotted) }));
   ubotMarkReady(['plot-convergence', 'plot-reach', 'plot-final'].concat(behaviourIds).concat(['replay-view']));
 })();
