@@ -35,8 +35,9 @@
   (function () {
     var sets = [];
     exps.forEach(function (e, i) {
+      var faint = Math.max(0.12, Math.min(0.45, 4 / Math.max(1, e.best_so_far.length)));  // few runs: darker
       e.best_so_far.forEach(function (run) {
-        sets.push({ data: points(run, 1), borderColor: colour(i, 0.14), borderWidth: 1, pointRadius: 0,
+        sets.push({ data: points(run, 1), borderColor: colour(i, faint), borderWidth: 1, pointRadius: 0,
                     legend: false });
       });
     });
@@ -55,7 +56,8 @@
                  plugins: { legend: { labels: { filter: function (item, d) {
                    return d.datasets[item.datasetIndex].legend !== false; } } },
                             tooltip: { enabled: false } },
-                 scales: { x: axis('generation', { min: 1 }), y: axis('best distance so far (m)') } } });
+                 // A distance is never negative, whatever the band of few runs says.
+                 scales: { x: axis('generation', { min: 1 }), y: axis('best distance so far (m)', { min: 0 }) } } });
   })();
 
   // Generations to the threshold: the fraction of runs that reached it (ECDF);
