@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_runner.hpp"
@@ -49,6 +50,20 @@ TEST(ReportCli, WritesOneSelfContainedPageTheSameTwice) {
   EXPECT_FALSE(contains(html, "<link"));
   EXPECT_FALSE(contains(html, "<img"));
   EXPECT_FALSE(contains(html, dir)) << "no absolute paths in the page";
+}
+
+TEST(ReportCli, PatternsColourTheBehaviourPoints) {
+  const std::string dir = smallExperiment("patterns");
+  const cli::Result r = run("report " + dir + " --out " + dir + ".html --patterns --pattern-top 2 --points 3");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string html = readFile(dir + ".html");
+  const std::string tag = "id=\"ubot-data\">";
+  const std::size_t from = html.find(tag) + tag.size();
+  const nlohmann::json data = nlohmann::json::parse(html.substr(from, html.find("</script>", from) - from));
+  const nlohmann::json& b = data["behaviour"][0];
+  ASSERT_EQ(b["pattern"].size(), b["rank"].size());
+  for (std::size_t i = 0; i < b["rank"].size(); ++i)
+    EXPECT_EQ(b["pattern"][i].is_null(), b["rank"][i].get<int>() >= 2) << "the best 2 of each run are classified";
 }
 
 TEST(ViewCli, GenesAndSavedTrajectoryGiveAPage) {

@@ -120,7 +120,7 @@ var UbotReplay = (function () {
     var c0 = new THREE.Vector3(d.cog[0], d.cog[1], d.cog[2]), length = 0;
     for (b = 0; b < d.boxes; b++)
       length = Math.max(length, Math.hypot(d.pos[3 * b] - c0.x, d.pos[3 * b + 1] - c0.y));
-    var k = Math.max(0.4, Math.min(3, (2 * length + 0.1) / 1.4));  // 1 for worm-8
+    var k = Math.max(0.4, Math.min(3, (length + 0.3) / 0.95));  // about 1 for worm-8
     this.controls.target.copy(c0);
     this.camera.position.set(c0.x - 0.9 * k, c0.y - 1.3 * k, c0.z + 0.9 * k);
     this.controls.update();

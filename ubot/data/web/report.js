@@ -164,7 +164,7 @@
       }
       new Chart(canvas, {
         type: 'scatter', data: { datasets: sets },
-        options: { parsing: false, plugins: { legend: { display: !!b.pattern, position: 'right' },
+        options: { parsing: false, plugins: { legend: { display: !!b.pattern, position: 'bottom' },
                    title: { display: true, text: b.name + ': behaviour ' + b.behaviour + ', ' + b.projection } },
                    scales: { x: axis(b.axes[0]), y: axis(b.axes[1]) } } });
     });
