@@ -93,7 +93,7 @@ TEST(BenchCli, BadOptionsGetOneLineAndExitCode2) {
   expectUsageError("bench --batch 0", "--batch 0: allowed 1 .. 10000");
   expectUsageError("bench --threads 0", "--threads 0: allowed 1 .. 256");
   expectUsageError("bench --repetitions 0", "--repetitions 0: allowed 1 .. 1000");
-  expectUsageError("bench --seconds 0", "--seconds: allowed 0 < seconds <= 3600");
+  expectUsageError("bench --seconds 0", "--seconds 0: allowed 0 < seconds <= 3600");
   expectUsageError("bench --robot snail", "unknown robot 'snail'; allowed: worm-1 .. worm-32");
   expectUsageError("bench --controller hop", "allowed: independent, wave, two-joint-wave");
   expectUsageError("bench --batch many", "--batch");

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "ubot/module_description.hpp"
 
@@ -22,6 +23,24 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
     start = end + 1;
   }
   return out;
+}
+
+namespace {
+
+std::string shortNumber(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+}  // namespace
+
+double episodeSeconds(const std::optional<double>& given, double module_default) {
+  const double seconds = given.value_or(module_default);
+  if (!(seconds > 0 && seconds <= 3600))
+    throw ubot::InputError("--seconds " + (given ? shortNumber(*given) : shortNumber(seconds) + " (the module file's)") +
+                           ": allowed 0 < seconds <= 3600");
+  return seconds;
 }
 
 }  // namespace tools

@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "arguments.hpp"
 #include "bench/bench_report.hpp"
 #include "commands.hpp"
 #include "ubot/catalogue.hpp"
@@ -58,8 +59,7 @@ int runBench(const BenchOptions& o) {
   const ubot::ModuleDescription d =
       ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
   bench::BenchCase c;
-  c.seconds = o.seconds >= 0 ? o.seconds : d.episode_seconds;
-  if (!(c.seconds > 0 && c.seconds <= 3600)) throw ubot::InputError("--seconds: allowed 0 < seconds <= 3600");
+  c.seconds = episodeSeconds(o.seconds, d.episode_seconds);
   c.controller = ubot::parseController(o.controller);
   c.robot = ubot::buildNamedRobot(d, o.robot);
   ubot::checkControllerFits(c.controller, c.robot);

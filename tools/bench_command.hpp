@@ -3,6 +3,7 @@
 // with --peers, in MuJoCo and Bullet (docs/performance.md).
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace tools {
@@ -12,7 +13,7 @@ struct BenchOptions {
   std::string controller = "two-joint-wave";
   int batch = 20;
   int threads = 1;
-  double seconds = -1;  // < 0: the module file's episode length
+  std::optional<double> seconds;  // none: the module file's episode length
   int repetitions = 7;
   std::uint64_t seed = 1;
   bool json = false;

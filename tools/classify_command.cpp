@@ -37,8 +37,7 @@ void addClassifyCommand(CLI::App& app, ClassifyOptions& o) {
 int runClassify(const ClassifyOptions& o) {
   const ubot::ModuleDescription d =
       ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
-  const double seconds = o.seconds >= 0 ? o.seconds : d.episode_seconds;
-  if (!(seconds > 0 && seconds <= 3600)) throw ubot::InputError("--seconds: allowed 0 < seconds <= 3600");
+  const double seconds = episodeSeconds(o.seconds, d.episode_seconds);
   ubot::Robot robot = ubot::buildNamedRobot(d, o.robot);
   const ubot::ControllerType c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
   const std::vector<double> genes = parseNumberList(o.genes, "--genes");

@@ -1,6 +1,7 @@
 #pragma once
 // The ubot subcommands: each registers its options and runs from them.
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 namespace tools {
@@ -14,8 +15,8 @@ struct SimOptions {
   std::string robot = "worm-8";
   std::string controller;  // "": the robot's own
   std::string genes;
-  double seconds = -1;  // < 0: the module file's episode length
-  double dt = -1;       // < 0: the module file's time step
+  std::optional<double> seconds;  // none: the module file's episode length
+  std::optional<double> dt;       // none: the module file's time step
   bool json = false;
   std::string trajectory;
   std::string module_file;

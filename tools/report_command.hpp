@@ -2,6 +2,7 @@
 // ubot report and ubot view: self-contained HTML pages of an evolution study
 // and of one gait (ubot/html_report.hpp, ubot/gait_view.hpp do the work).
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ struct ViewOptions {
   std::string controller;  // "": the robot's own
   std::string genes;
   std::string trajectory;  // ubot sim --trajectory CSV to replay instead of simulating genes
-  double seconds = -1;     // < 0: the module file's episode length
+  std::optional<double> seconds;  // none: the module file's episode length
   std::string module_file;
   std::string out;
 };

@@ -56,12 +56,11 @@ void appendPoses(std::ostringstream& csv, const ubot::Robot& r, const engine::Ba
 
 int runSim(const SimOptions& o) {
   ubot::ModuleDescription d = ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
-  if (o.dt >= 0) {
-    if (!(o.dt > 0 && o.dt <= 0.01)) throw ubot::InputError("--dt " + std::to_string(o.dt) + ": allowed 0 < dt <= 0.01 s");
-    d.options.dt = o.dt;
+  if (o.dt) {
+    if (!(*o.dt > 0 && *o.dt <= 0.01)) throw ubot::InputError("--dt " + std::to_string(*o.dt) + ": allowed 0 < dt <= 0.01 s");
+    d.options.dt = *o.dt;
   }
-  const double seconds = o.seconds >= 0 ? o.seconds : d.episode_seconds;
-  if (!(seconds > 0 && seconds <= 3600)) throw ubot::InputError("--seconds: allowed 0 < seconds <= 3600");
+  const double seconds = episodeSeconds(o.seconds, d.episode_seconds);
   const ubot::Robot robot = ubot::buildNamedRobot(d, o.robot);
   const ubot::ControllerType c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
   const std::vector<double> genes = parseNumberList(o.genes, "--genes");

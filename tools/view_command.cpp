@@ -30,8 +30,7 @@ int runView(const ViewOptions& o) {
   if (o.genes.empty() == o.trajectory.empty()) throw ubot::InputError("give one of --genes and --trajectory");
   ubot::ModuleDescription d =
       ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
-  const double seconds = o.seconds >= 0 ? o.seconds : d.episode_seconds;
-  if (!(seconds > 0 && seconds <= 3600)) throw ubot::InputError("--seconds: allowed 0 < seconds <= 3600");
+  const double seconds = episodeSeconds(o.seconds, d.episode_seconds);
   const ubot::Robot robot = ubot::buildNamedRobot(d, o.robot);
   const ubot::ControllerType c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
   ubot::GaitViewInput g;

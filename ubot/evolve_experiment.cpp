@@ -1,5 +1,6 @@
 #include "ubot/evolve_experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -80,9 +81,15 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   requireRange<long>("--particles", o.particles, novelty ? 2 : 1, 100000);
   requireRange<long>("--generations", o.generations, 1, 1000000);
   requireRange<long>("--runs", o.runs, 1, static_cast<long>(search::kMaxRuns));
-  if (o.k != -1 && !novelty) bad("--k: only for --algorithm bsb-pso or hybrid (novelty search)");
-  if (o.radius >= 0 && algorithm != search::Algorithm::spso) bad("--radius: only for --algorithm spso");
-  if (o.novelty_generations != -1 && algorithm != search::Algorithm::hybrid)
+  // A value given on the command line is checked as given: -1 there is an
+  // error, not the default it stands for in the struct.
+  const auto gave = [&](const char* name) {
+    return std::find(o.given.begin(), o.given.end(), name) != o.given.end();
+  };
+  const bool gave_k = gave("k"), gave_radius = gave("radius"), gave_split = gave("novelty-generations");
+  if ((gave_k || o.k != -1) && !novelty) bad("--k: only for --algorithm bsb-pso or hybrid (novelty search)");
+  if ((gave_radius || o.radius >= 0) && algorithm != search::Algorithm::spso) bad("--radius: only for --algorithm spso");
+  if ((gave_split || o.novelty_generations != -1) && algorithm != search::Algorithm::hybrid)
     bad("--novelty-generations: only for --algorithm hybrid");
 
   search::Config& c = e.plan.search;
@@ -96,19 +103,19 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   c.generations = static_cast<std::size_t>(o.generations);
   c.pso.particles = static_cast<std::size_t>(o.particles);
   if (novelty) {
-    if (o.k == -1) o.k = static_cast<long>(c.novelty.k);
+    if (o.k == -1 && !gave_k) o.k = static_cast<long>(c.novelty.k);
     requireRange<long>("--k", o.k, 1, 100000);
     c.novelty.k = static_cast<std::size_t>(o.k);
   }
   if (algorithm == search::Algorithm::spso) {
-    if (o.radius < 0) o.radius = c.species.radius;  // 0: the search's automatic radius
+    if (o.radius < 0 && !gave_radius) o.radius = c.species.radius;  // 0: the search's automatic radius
     if (!(o.radius >= 0 && std::isfinite(o.radius)))
       bad("--radius " + std::to_string(o.radius) +
           ": allowed >= 0 (normalised gene space, each gene in [0, 1]; 0: a tenth of its diameter, 0.1 × √genes)");
     c.species.radius = o.radius;
   }
   if (algorithm == search::Algorithm::hybrid) {
-    if (o.novelty_generations == -1) o.novelty_generations = o.generations / 2;
+    if (o.novelty_generations == -1 && !gave_split) o.novelty_generations = o.generations / 2;
     requireRange<long>("--novelty-generations", o.novelty_generations, 0, o.generations);
     c.hybrid.novelty_generations = static_cast<std::size_t>(o.novelty_generations);
     c.hybrid.objective_generations = static_cast<std::size_t>(o.generations - o.novelty_generations);
@@ -123,7 +130,7 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   e.module_path = o.module_file;
   e.module_hash = search::fnv1a64Hex(search::readWholeFile(e.module_path, "--module"));
   const ModuleDescription d = loadModuleDescription(e.module_path);
-  if (o.seconds < 0) o.seconds = d.episode_seconds;
+  if (o.seconds < 0 && !gave("seconds")) o.seconds = d.episode_seconds;
   if (!(o.seconds >= d.sample_period && o.seconds <= 3600))
     bad("--seconds " + std::to_string(o.seconds) + ": allowed " + std::to_string(d.sample_period) +
         " (the module file's sample period) .. 3600");

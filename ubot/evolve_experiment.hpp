@@ -38,6 +38,7 @@ struct EvolveOptions {
   // Names of the options given explicitly (as experiment.json's "options"
   // keys: "particles", "seed", ...): with `resume`, each must agree with the
   // stored experiment, and `threads` or `concurrent_runs` given as 0 is refused.
+  // A value named here is checked as given: -1 is then an error, not a default.
   std::vector<std::string> given;
 };
 
