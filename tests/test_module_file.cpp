@@ -89,6 +89,18 @@ TEST(ModuleFile, BadFilesNameTheFieldAndTheAllowedValues) {
   j["module"]["joints"]["J10"]["range_deg"] = {90, -90};
   expectError(j, "field 'module.joints.J10.range_deg': expected min < max");
 
+  j = defaultFile();
+  j["world"]["dt"] = 1.0;
+  expectError(j, "field 'world.dt': expected 0 < x <= 0.01 s, got 1");
+
+  j = defaultFile();
+  j["world"]["sample_period"] = 20;
+  expectError(j, "field 'world.sample_period': expected 0 < x <= 10 s (the episode's length), got 20");
+
+  j = defaultFile();
+  j["world"]["episode_seconds"] = 1e6;
+  expectError(j, "field 'world.episode_seconds': expected 0 < x <= 3600 s");
+
   const std::string path = std::string(UBOT_BINARY_DIR) + "/not-json.json";
   std::ofstream(path) << "{ this is not json";
   EXPECT_THROW(ubot::loadModuleDescription(path), ubot::InputError);

@@ -37,9 +37,9 @@ std::string shortNumber(double x) {
 
 double episodeSeconds(const std::optional<double>& given, double module_default) {
   const double seconds = given.value_or(module_default);
-  if (!(seconds > 0 && seconds <= 3600))
+  if (!(seconds > 0 && seconds <= ubot::kMaxEpisodeSeconds))
     throw ubot::InputError("--seconds " + (given ? shortNumber(*given) : shortNumber(seconds) + " (the module file's)") +
-                           ": allowed 0 < seconds <= 3600");
+                           ": allowed 0 < seconds <= " + shortNumber(ubot::kMaxEpisodeSeconds));
   return seconds;
 }
 

@@ -57,7 +57,8 @@ void appendPoses(std::ostringstream& csv, const ubot::Robot& r, const engine::Ba
 int runSim(const SimOptions& o) {
   ubot::ModuleDescription d = ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
   if (o.dt) {
-    if (!(*o.dt > 0 && *o.dt <= 0.01)) throw ubot::InputError("--dt " + std::to_string(*o.dt) + ": allowed 0 < dt <= 0.01 s");
+    if (!(*o.dt > 0 && *o.dt <= ubot::kMaxTimeStep))
+      throw ubot::InputError("--dt " + std::to_string(*o.dt) + ": allowed 0 < dt <= 0.01 s");
     d.options.dt = *o.dt;
   }
   const double seconds = episodeSeconds(o.seconds, d.episode_seconds);

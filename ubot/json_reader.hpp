@@ -3,6 +3,7 @@
 // "FILE: field 'connections[3].b_face': unknown face 'X'; allowed: ...".
 // Used for the module file and the configuration files.
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -60,6 +61,11 @@ class JsonReader {
     return j_->size();
   }
   bool isNull() const { return j_->is_null(); }
+  static std::string shortText(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    return text;
+  }
   double number() const {
     if (!j_->is_number()) fail("expected a number");
     const double x = j_->get<double>();
@@ -69,6 +75,13 @@ class JsonReader {
   double positive() const {
     const double x = number();
     if (!(x > 0)) fail("expected a number > 0, got " + std::to_string(x));
+    return x;
+  }
+  // lo < x <= hi, with the unit in the message.
+  double within(double lo, double hi, const char* unit) const {
+    const double x = number();
+    if (!(x > lo && x <= hi))
+      fail("expected " + shortText(lo) + " < x <= " + shortText(hi) + " " + unit + ", got " + shortText(x));
     return x;
   }
   double nonNegative() const {

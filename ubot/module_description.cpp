@@ -120,9 +120,9 @@ ModuleDescription loadModuleDescription(const std::string& path) {
   o.gravity = world.at("gravity").vec3();
   o.contact.ground_friction = world.at("ground_friction").nonNegative();
   o.contact.self_friction = world.at("self_friction").nonNegative();
-  o.dt = world.at("dt").positive();
-  d.episode_seconds = world.at("episode_seconds").positive();
-  d.sample_period = world.at("sample_period").positive();
+  o.dt = world.at("dt").within(0, kMaxTimeStep, "s");
+  d.episode_seconds = world.at("episode_seconds").within(0, kMaxEpisodeSeconds, "s");
+  d.sample_period = world.at("sample_period").within(0, d.episode_seconds, "s (the episode's length)");
   d.rest_height = world.at("rest_height").number();
 
   const Reader eng = root.at("engine");

@@ -47,6 +47,11 @@ struct ModuleDescription {
 };
 
 // Reads and checks the file; throws InputError.
+// The time step and episode length a module file or option may ask for: the
+// engine is tested stable up to dt = 0.01 s.
+inline constexpr double kMaxTimeStep = 0.01;         // s
+inline constexpr double kMaxEpisodeSeconds = 3600;  // s
+
 ModuleDescription loadModuleDescription(const std::string& path);
 
 // The data directory: $UBOT_DATA_DIR, else the one compiled in.
