@@ -176,4 +176,23 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, MujocoLoads,
                            return n;
                          });
 
+// Long worms and every catalogue robot step for 2 s under a travelling wave on
+// their servos without MuJoCo running out of contact or constraint buffers.
+TEST(MujocoExport, BigRobotsStepWithoutFullBuffers) {
+  for (const std::string name : {"worm-16", "worm-32", "four-legged", "long-cross", "snake-like"}) {
+    const ubot::Robot r = ubot::buildNamedRobot(desc(), name);
+    const Loaded l = load(ubot::exportMjcf(r), name + ".xml");
+    ASSERT_TRUE(l.m) << name;
+    const int steps = static_cast<int>(std::lround(2.0 / l.m->opt.timestep));
+    for (int k = 0; k < steps; ++k) {
+      const double t = k * l.m->opt.timestep;
+      for (int a = 0; a < l.m->nu; ++a) l.d->ctrl[a] = 0.8 * std::sin(2 * M_PI * t + 0.9 * a);
+      mj_step(l.m.get(), l.d.get());
+    }
+    EXPECT_EQ(l.d->warning[mjWARN_CONTACTFULL].number, 0) << name << ": contact buffer full";
+    EXPECT_EQ(l.d->warning[mjWARN_CNSTRFULL].number, 0) << name << ": constraint buffer full";
+    EXPECT_GT(l.d->ncon, 0) << name << " lies on the ground";
+  }
+}
+
 }  // namespace

@@ -101,6 +101,17 @@ struct Writer {
   }
 };
 
+// MuJoCo's preallocated contact and constraint buffers (2.2: 100 and 500 by
+// default, too few for a long worm lying on the ground). A box touches the
+// ground in up to 4 points and a neighbour in up to 8; a pyramidal friction
+// cone takes 4 rows per contact, a joint limit 1 row per side.
+int contactBuffer(const engine::Model& m) {
+  return std::max(100, 12 * static_cast<int>(m.boxes.size()));
+}
+int constraintBuffer(const engine::Model& m) {
+  return std::max(500, 4 * contactBuffer(m) + 2 * m.numJoints());
+}
+
 }  // namespace
 
 std::string exportMjcf(const Robot& r) {
@@ -112,6 +123,7 @@ std::string exportMjcf(const Robot& r) {
       << "  <!-- Written by 'ubot export' from the engine model of " << escape(r.name)
       << ": welded bodies are merged. Contact softness is engine-specific and left at MuJoCo's defaults. -->\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+      << "  <size nconmax=\"" << contactBuffer(r.model) << "\" njmax=\"" << constraintBuffer(r.model) << "\"/>\n"
       << "  <option timestep=\"" << num(o.dt) << "\" gravity=\"" << vec(o.gravity) << "\">\n"
       << "    <flag filterparent=\"disable\"/>\n"
       << "  </option>\n"
