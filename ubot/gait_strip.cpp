@@ -50,12 +50,9 @@ std::string colour(std::size_t box, std::size_t boxes) {
   return "rgb(" + std::to_string(r) + "," + std::to_string(g) + "," + std::to_string(b) + ")";
 }
 
-struct Layout {
-  double scale;     // px per m
-  double height_m;  // highest corner above the ground over the episode, m
-};
-
-Layout layoutFor(const Trajectory& t, const StripOptions& o) {
+// Pixels per metre, one scale for every view and instant: the robot's widest
+// reach from its COG and its highest corner over the episode fit a panel.
+double scaleFor(const Trajectory& t, const StripOptions& o) {
   double reach = 0.05, height = 0.05;
   for (const TrajectorySample& s : t.samples)
     for (std::size_t b = 0; b < s.boxes.size(); ++b) {
@@ -65,7 +62,7 @@ Layout layoutFor(const Trajectory& t, const StripOptions& o) {
       height = std::max(height, s.boxes[b].p.z() + corner_reach.z() - t.ground_height);
     }
   const double usable = o.panel_px - 12;
-  return {std::min(usable / (2 * reach), (usable - 4) / height), height};
+  return std::min(usable / (2 * reach), (usable - 4) / height);
 }
 
 void drawInstant(std::ostringstream& out, const Trajectory& t, const TrajectorySample& s, const View& v, double x0,
@@ -176,7 +173,7 @@ std::string drawGaitStripSvg(const Trajectory& t, const StripOptions& o) {
                         {"from ahead", -f.l, f.z, f.d, true}};
   const int frames = std::max(1, o.frames);
   const double size = o.panel_px;
-  const Layout lay = layoutFor(t, o);
+  const double scale = scaleFor(t, o);
   const double top = 30, width = frames * size + size * 1.6 + 20;
   constexpr int kRows = 5;
   const double height = top + kRows * (size + kLabelPx) + 10;
@@ -216,7 +213,7 @@ std::string drawGaitStripSvg(const Trajectory& t, const StripOptions& o) {
       const auto index = static_cast<std::size_t>(std::lround(when / duration * (t.samples.size() - 1)));
       const TrajectorySample& s = t.samples[std::min(index, t.samples.size() - 1)];
       const double x0 = 10 + k * size;
-      drawInstant(out, t, s, view, x0, y0 + kLabelPx, size, lay.scale);
+      drawInstant(out, t, s, view, x0, y0 + kLabelPx, size, scale);
       out << "<rect class=\"frame\" x=\"" << f1(x0) << "\" y=\"" << f1(y0 + kLabelPx) << "\" width=\"" << f1(size)
           << "\" height=\"" << f1(size) << "\"/>";
       if (row == 0 || (row == 3 && k > 1))  // row 3's first instant is in its caption
