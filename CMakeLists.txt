@@ -16,6 +16,24 @@ set(UBOT_LANES 0 CACHE STRING "Robots per SIMD block (0: one native register, at
 option(UBOT_LONG_TESTS "Register the long-running tests with ctest" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Sanitized builds (tools/test.sh --sanitize, docs/reliability.md): e.g.
+# "address,undefined" or "thread". Undefined behaviour stops the program.
+set(UBOT_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if(UBOT_SANITIZE)
+  add_compile_options(-fsanitize=${UBOT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${UBOT_SANITIZE})
+endif()
+# The fuzz harnesses of tests/fuzz linked with libFuzzer (clang only); every
+# library is built with coverage, address and undefined-behaviour checks.
+option(UBOT_FUZZ "Build tests/fuzz with libFuzzer (needs clang)" OFF)
+if(UBOT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "UBOT_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(UBOT_NATIVE)
   add_compile_options(-march=native)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

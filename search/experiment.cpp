@@ -107,7 +107,6 @@ struct ExperimentRunner::Slot {
 
 ExperimentRunner::ExperimentRunner(ExperimentPlan plan, std::string dir, const ProblemFactory& factory, Mode mode)
     : plan_(std::move(plan)), dir_(std::move(dir)) {
-  if (mode == Mode::resume) removeStaleTemporaries(dir_);
   for (std::size_t r = 0; r < plan_.runs; ++r) {
     auto slot = std::make_unique<Slot>();
     slot->problem = factory();
@@ -130,16 +129,38 @@ ExperimentRunner::ExperimentRunner(ExperimentPlan plan, std::string dir, const P
       if (usesNovelty(config.algorithm) && fs::exists(slot->files.archive))
         archived = archiveFromCsv(readWholeFile(slot->files.archive, "archive table"), slot->files.archive,
                                   plan_.layout);
+      // A table shorter than its state needs was cut or damaged: name it.
+      const auto expectRows = [&](const std::string& file, std::size_t rows, const json& needed, const char* what) {
+        if (needed.is_number_unsigned() && rows < needed.get<std::size_t>())
+          bad(file + ": holds " + std::to_string(rows) + " " + what + " but its state " + slot->files.state +
+              " follows " + needed.dump() + " (the table was cut short or damaged)");
+      };
+      expectRows(slot->files.generations, earlier.size(), state.value("history_from", json()), "generations");
+      if (usesNovelty(config.algorithm) && state.contains("archive") && state["archive"].is_object())
+        expectRows(slot->files.archive, archived.size(), state["archive"].value("entries_from", json()),
+                   "archive entries");
       try {
         slot->run.emplace(SearchRun::restore(state, *slot->problem, earlier, archived));
       } catch (const std::invalid_argument& err) {
         bad(slot->files.state + ": " + err.what());
       }
-      // Rewrite the tables whole from the restored run: they then hold
-      // exactly its rows, and a finished run has its result list.
-      writeTables(slot->files, *slot->run, plan_.layout);
+      // A result list is written once, whole; one that is not the list its
+      // state gives was damaged or edited afterwards.
+      if (slot->run->done() && fs::exists(slot->files.results) &&
+          readWholeFile(slot->files.results, "result list") !=
+              resultsCsv(resultList(*slot->run), plan_.layout, config.pso.particles))
+        bad(slot->files.results + ": not the result list its run's state gives (damaged or edited?); move it away "
+                                  "and resume to write it again from the state");
     }
     slots_.push_back(std::move(slot));
+  }
+  // Only once every run has been read: rewrite the tables whole from the
+  // restored runs, so they hold exactly their rows and a finished run has its
+  // result list. A refused resume leaves every file as it was.
+  if (mode == Mode::resume) {
+    removeStaleTemporaries(dir_);
+    for (const auto& slot : slots_)
+      if (fs::exists(slot->files.state)) writeTables(slot->files, *slot->run, plan_.layout);
   }
 }
 

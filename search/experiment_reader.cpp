@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -93,7 +94,9 @@ ExperimentSummary readExperiment(const std::string& dir, std::size_t top) {
     const Csv gens = readCsv(f.generations);
     const std::size_t best = column(gens, "best_objective", f.generations);
     for (std::size_t i = 0; i < gens.rows.size(); ++i)
-      run.best_so_far.push_back(number(gens.rows[i][best], f.generations, i + 2));
+      run.best_so_far.push_back(gens.rows[i][best].empty()  // every evaluation so far failed
+                                    ? -std::numeric_limits<double>::infinity()
+                                    : number(gens.rows[i][best], f.generations, i + 2));
     run.complete = run.best_so_far.size() == s.generations;
     if (!run.complete) {  // still running or stopped: not counted, so its results are not needed
       s.runs.push_back(std::move(run));

@@ -16,22 +16,23 @@ namespace ubot::search {
 void writeFileAtomically(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw InputError(path + ": cannot write: " + std::strerror(errno));
+  if (fd < 0) throw WriteError(path + ": cannot write: " + std::strerror(errno));
   std::size_t done = 0;
   while (done < content.size()) {
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
       const int err = errno;
       ::close(fd);
       ::unlink(tmp.c_str());
-      throw InputError(path + ": cannot write: " + std::strerror(err));
+      throw WriteError(path + ": cannot write: " + std::strerror(err));
     }
     done += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
-    throw InputError(path + ": cannot write: " + std::strerror(err));
+    throw WriteError(path + ": cannot write: " + std::strerror(err));
   }
   // The rename lives in the directory: sync it too, so after a crash the
   // directory names either the old file or the new one, complete.
@@ -41,25 +42,36 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   if (dir_fd < 0 || ::fsync(dir_fd) != 0) {
     const int err = errno;
     if (dir_fd >= 0) ::close(dir_fd);
-    throw InputError(path + ": cannot sync its directory: " + std::strerror(err));
+    throw WriteError(path + ": cannot sync its directory: " + std::strerror(err));
   }
   ::close(dir_fd);
 }
 
+void writeFileIfChanged(const std::string& path, const std::string& content) {
+  std::ifstream in(path, std::ios::binary);
+  if (in) {
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (s.str() == content) return;
+  }
+  writeFileAtomically(path, content);
+}
+
 void appendToFile(const std::string& path, const std::string& content) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND);
-  if (fd < 0) throw InputError(path + ": cannot open to append");
+  if (fd < 0) throw WriteError(path + ": cannot open to append: " + std::strerror(errno));
   std::size_t written = 0;
   while (written < content.size()) {
     const ::ssize_t n = ::write(fd, content.data() + written, content.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
+      const int err = errno;
       ::close(fd);
-      throw InputError(path + ": cannot append");
+      throw WriteError(path + ": cannot append: " + std::strerror(err));
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw InputError(path + ": cannot append");
+  if (::fsync(fd) != 0 || ::close(fd) != 0) throw WriteError(path + ": cannot append: " + std::strerror(errno));
 }
 
 std::string readWholeFile(const std::string& path, const std::string& what) {

@@ -82,7 +82,7 @@ std::vector<Individual> SearchRun::evaluatePositions() {
       throw std::invalid_argument("EvalResult.descriptors: individual " + std::to_string(i) + " has " +
                                   std::to_string(r.descriptors.size()) + " values but the problem names " +
                                   std::to_string(problem_->descriptorNames().size()));
-    ind.failed = r.failed || std::isnan(r.objective) || !allFinite(r.behaviour) || !allFinite(r.descriptors);
+    ind.failed = r.failed || !std::isfinite(r.objective) || !allFinite(r.behaviour) || !allFinite(r.descriptors);
     ind.objective = ind.failed ? kNegInf : r.objective;
     ind.behaviour = std::move(r.behaviour);
     ind.descriptors = std::move(r.descriptors);

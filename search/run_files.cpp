@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <span>
@@ -22,7 +23,7 @@ RunFiles runFiles(const std::string& dir, std::size_t run) {
 }
 
 std::string exactNumber(double x) {
-  if (std::isnan(x)) return "nan";
+  if (!std::isfinite(x)) return "";
   char text[32];
   const auto [end, ec] = std::to_chars(text, text + sizeof text, x);
   return std::string(text, end);
@@ -46,6 +47,11 @@ T parseField(std::string_view text, const std::string& path, std::size_t line) {
   if (ec != std::errc() || end != text.data() + text.size())
     throw InputError(path + ":" + std::to_string(line) + ": '" + std::string(text) + "' is not a number");
   return value;
+}
+
+// A number or, from an empty cell, `missing` (see exactNumber).
+double parseNumberOr(std::string_view text, double missing, const std::string& path, std::size_t line) {
+  return text.empty() ? missing : parseField<double>(text, path, line);
 }
 
 // Calls row(fields, line) for every whole line after the header, which must
@@ -104,10 +110,10 @@ std::vector<GenerationRecord> generationsFromCsv(const std::string& csv, const s
     GenerationRecord r;
     r.generation = parseField<std::size_t>(f[0], path, line);
     r.evaluations = parseField<std::uint64_t>(f[1], path, line);
-    r.best_objective = parseField<double>(f[2], path, line);
+    r.best_objective = parseNumberOr(f[2], -std::numeric_limits<double>::infinity(), path, line);
     r.archive_size = parseField<std::size_t>(f[3], path, line);
-    r.mean_sparseness = parseField<double>(f[4], path, line);
-    r.threshold = parseField<double>(f[5], path, line);
+    r.mean_sparseness = parseNumberOr(f[4], std::numeric_limits<double>::quiet_NaN(), path, line);
+    r.threshold = parseNumberOr(f[5], std::numeric_limits<double>::quiet_NaN(), path, line);
     r.species = parseField<std::size_t>(f[6], path, line);
     r.failed = parseField<std::size_t>(f[7], path, line);
     records.push_back(r);
@@ -179,10 +185,10 @@ std::string resultsCsv(const std::vector<Individual>& results, const TableLayout
 }
 
 void writeTables(const RunFiles& files, const SearchRun& run, const TableLayout& layout) {
-  writeFileAtomically(files.generations, generationsCsv(run.history()));
-  if (usesNovelty(run.config().algorithm)) writeFileAtomically(files.archive, archiveCsv(run.archive().entries(), layout));
+  writeFileIfChanged(files.generations, generationsCsv(run.history()));
+  if (usesNovelty(run.config().algorithm)) writeFileIfChanged(files.archive, archiveCsv(run.archive().entries(), layout));
   if (run.done())
-    writeFileAtomically(files.results, resultsCsv(resultList(run), layout, run.config().pso.particles));
+    writeFileIfChanged(files.results, resultsCsv(resultList(run), layout, run.config().pso.particles));
 }
 
 void saveRun(const RunFiles& files, const SearchRun& run, const TableLayout& layout) {

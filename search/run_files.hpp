@@ -22,7 +22,9 @@ struct RunFiles {
 // run-007-results.csv, run-007-archive.csv (bsb-pso and the hybrid only).
 RunFiles runFiles(const std::string& dir, std::size_t run);
 
-// Shortest text that reads back as the same double ("nan", "inf", "-inf" for the specials).
+// Shortest text that reads back as the same double; empty for NaN and the
+// infinities (no value: a generation in which every individual failed), so
+// that no table holds a non-finite number.
 std::string exactNumber(double x);
 
 // What a run's tables need besides the run: column names and sizes.
@@ -67,7 +69,7 @@ std::string resultsCsv(const std::vector<Individual>& results, const TableLayout
 void saveRun(const RunFiles& files, const SearchRun& run, const TableLayout& layout);
 // The tables whole, from the run: generations, archive, and the result list
 // once the run is done (on resume: the tables then hold exactly the restored
-// run's rows).
+// run's rows). A file that already holds its content is not written.
 void writeTables(const RunFiles& files, const SearchRun& run, const TableLayout& layout);
 
 }  // namespace ubot::search

@@ -2,6 +2,8 @@
 // restored run continues bit-identically; the RNG is saved as the engine's
 // standard textual state.
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -18,9 +20,24 @@ using nlohmann::json;
 constexpr const char* kFormat = "ubot-search-run";
 constexpr int kVersion = 4;  // 2: descriptors; 3: archive window counters, floor, history_from; 4: entries_from
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+
+// A double as the state keeps it: a hex-float string, exact, or JSON null for
+// no value (NaN or an infinity: a failed individual, an empty generation),
+// which reads back as the field's `missing`, so the file holds no non-finite
+// number.
+json exactJson(double v) { return std::isfinite(v) ? json(toHexString(v)) : json(nullptr); }
+
+double exactFrom(const json& value, double missing, const std::string& field) {
+  if (value.is_null()) return missing;
+  if (!value.is_string()) throw std::invalid_argument("run state: '" + field + "' must hold hex-float strings or null");
+  return fromHexString(value.get<std::string>(), "run state: " + field);
+}
+
 json doublesToJson(const std::vector<double>& values) {
   json out = json::array();
-  for (double v : values) out.push_back(toHexString(v));
+  for (double v : values) out.push_back(exactJson(v));
   return out;
 }
 
@@ -30,26 +47,19 @@ const json& at(const json& object, const char* key, const std::string& where) {
   return object.at(key);
 }
 
-double doubleAt(const json& object, const char* key, const std::string& where) {
-  const json& value = at(object, key, where);
-  if (!value.is_string())
-    throw std::invalid_argument("run state: '" + where + key + "' must be a hex-float string");
-  return fromHexString(value.get<std::string>(), "run state: " + where + key);
+double doubleAt(const json& object, const char* key, const std::string& where, double missing = kNaN) {
+  return exactFrom(at(object, key, where), missing, where + key);
 }
 
 std::vector<double> doublesAt(const json& object, const char* key, const std::string& where,
-                               std::size_t expected_size) {
+                               std::size_t expected_size, double missing = kNaN) {
   const json& array = at(object, key, where);
   if (!array.is_array() || array.size() != expected_size)
     throw std::invalid_argument("run state: '" + where + key + "' must be an array of " +
                                 std::to_string(expected_size) + " hex-float strings");
   std::vector<double> values;
   values.reserve(array.size());
-  for (const json& v : array) {
-    if (!v.is_string())
-      throw std::invalid_argument("run state: '" + where + key + "' must hold hex-float strings");
-    values.push_back(fromHexString(v.get<std::string>(), "run state: " + where + key));
-  }
+  for (const json& v : array) values.push_back(exactFrom(v, missing, where + key));
   return values;
 }
 
@@ -67,7 +77,7 @@ json individualToJson(const Individual& ind) {
               {"genes", doublesToJson(ind.genes)},
               {"behaviour", doublesToJson(ind.behaviour)},
               {"descriptors", doublesToJson(ind.descriptors)},
-              {"objective", toHexString(ind.objective)},
+              {"objective", exactJson(ind.objective)},
               {"failed", ind.failed}};
 }
 
@@ -76,7 +86,7 @@ Individual individualFromJson(const json& j, const std::string& where, std::size
   Individual ind;
   ind.id = valueAt<std::uint64_t>(j, "id", where);
   ind.failed = valueAt<bool>(j, "failed", where);
-  ind.objective = doubleAt(j, "objective", where);
+  ind.objective = doubleAt(j, "objective", where, kNegInf);
   if (ind.empty()) return ind;
   ind.genes = doublesAt(j, "genes", where, genes);
   const json& behaviour = at(j, "behaviour", where);
@@ -95,10 +105,10 @@ Individual individualFromJson(const json& j, const std::string& where, std::size
 json recordToJson(const GenerationRecord& r) {
   return json{{"generation", r.generation},
               {"evaluations", r.evaluations},
-              {"best_objective", toHexString(r.best_objective)},
+              {"best_objective", exactJson(r.best_objective)},
               {"archive_size", r.archive_size},
-              {"mean_sparseness", toHexString(r.mean_sparseness)},
-              {"threshold", toHexString(r.threshold)},
+              {"mean_sparseness", exactJson(r.mean_sparseness)},
+              {"threshold", exactJson(r.threshold)},
               {"species", r.species},
               {"failed", r.failed}};
 }
@@ -107,7 +117,7 @@ GenerationRecord recordFromJson(const json& j, const std::string& where) {
   GenerationRecord r;
   r.generation = valueAt<std::size_t>(j, "generation", where);
   r.evaluations = valueAt<std::uint64_t>(j, "evaluations", where);
-  r.best_objective = doubleAt(j, "best_objective", where);
+  r.best_objective = doubleAt(j, "best_objective", where, kNegInf);
   r.archive_size = valueAt<std::size_t>(j, "archive_size", where);
   r.mean_sparseness = doubleAt(j, "mean_sparseness", where);
   r.threshold = doubleAt(j, "threshold", where);
@@ -154,8 +164,8 @@ json SearchRun::save(StateScope scope) const {
       {"archive",
        {{"entries_from", entries_from},
         {"entries", archive},
-        {"threshold", toHexString(archive_.threshold())},
-        {"floor", toHexString(archive_.floor())},
+        {"threshold", exactJson(archive_.threshold())},
+        {"floor", exactJson(archive_.floor())},
         {"threshold_set", archive_.thresholdSet()},
         {"stalled", archive_.counters().stalled},
         {"window_evaluations", archive_.counters().window_evaluations},
@@ -199,7 +209,7 @@ SearchRun SearchRun::restore(const json& state, Problem& problem, std::span<cons
   run.swarm_.genes = genes;
   run.swarm_.position = doublesAt(swarm, "position", "swarm.", n * genes);
   run.swarm_.velocity = doublesAt(swarm, "velocity", "swarm.", n * genes);
-  run.swarm_.pbest_fitness = doublesAt(swarm, "pbest_fitness", "swarm.", n);
+  run.swarm_.pbest_fitness = doublesAt(swarm, "pbest_fitness", "swarm.", n, kNegInf);
   const json& pbests = at(swarm, "pbest", "swarm.");
   if (!pbests.is_array() || pbests.size() != n)
     throw std::invalid_argument("run state: 'swarm.pbest' must hold " + std::to_string(n) + " entries");

@@ -12,8 +12,10 @@ struct Result {
   std::string out;  // stdout and stderr
 };
 
-inline Result run(const std::string& args) {
-  const std::string cmd = std::string(UBOT_BINARY_DIR) + "/tools/ubot " + args + " 2>&1";
+// `env` ("NAME=value ..."), if given, is set for this one command.
+inline Result run(const std::string& args, const std::string& env = "") {
+  const std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(UBOT_BINARY_DIR) + "/tools/ubot " +
+                          args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];

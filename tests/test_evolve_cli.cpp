@@ -152,6 +152,25 @@ TEST(EvolveCli, CtrlCStopsAfterSavingAGenerationWithExitCode130) {
   expectSameFiles(whole, cut);
 }
 
+TEST(EvolveCli, SigtermStopsLikeCtrlCWithExitCode143) {
+  const std::string whole = freshDir("term-whole"), cut = freshDir("term-cut");
+  const std::string args = kTiny + "--algorithm bsb-pso --behaviour 2 --generations 20 --runs 1 ";
+  ASSERT_EQ(cli::run(args + "--out " + whole).code, 0);
+  const pid_t pid = cli::spawn(args + "--out " + cut, cut + ".log");
+  ASSERT_TRUE(waitForGenerations(pid, cut, 2));
+  kill(pid, SIGTERM);
+  const cli::Ended ended = cli::wait(pid);
+  ASSERT_TRUE(ended.exited) << "killed by signal " << ended.code << " instead of stopping";
+  EXPECT_EQ(ended.code, 143) << cli::readFile(cut + ".log");
+  EXPECT_TRUE(contains(cli::readFile(cut + ".log"), "stopped by SIGTERM")) << cli::readFile(cut + ".log");
+  const int rows = cli::csvRows(cut + "/run-000-generations.csv");
+  EXPECT_LT(rows, 20);
+  EXPECT_EQ(readJson(cut + "/run-000-state.json")["generation"], rows);
+  const cli::Result r = cli::run("evolve --resume " + cut);
+  ASSERT_EQ(r.code, 0) << r.out;
+  expectSameFiles(whole, cut);
+}
+
 TEST(EvolveCli, ResumingAFinishedExperimentChangesNothing) {
   const std::string dir = freshDir("finished");
   ASSERT_EQ(cli::run(kTiny + "--algorithm ob-pso --generations 3 --runs 1 --out " + dir).code, 0);
@@ -197,7 +216,9 @@ TEST(EvolveCli, BadArgumentsGetOneLineNamingTheOptionAndExitCode2) {
   fs::copy_file(other + "/run-000-state.json", dir + "/run-000-state.json", fs::copy_options::overwrite_existing);
   expectUsageError("evolve --resume " + dir, "run-000-state.json: saved by another experiment");
   fs::copy_file(other + "/experiment.json", dir + "/experiment.json", fs::copy_options::overwrite_existing);
-  fs::copy_file(other + "/run-000-state.json", dir + "/run-000-state.json", fs::copy_options::overwrite_existing);
+  // Its result list is not the one the copied state gives.
+  expectUsageError("evolve --resume " + dir, "run-000-results.csv: not the result list its run's state gives");
+  fs::copy_file(other + "/run-000-results.csv", dir + "/run-000-results.csv", fs::copy_options::overwrite_existing);
   EXPECT_EQ(cli::run("evolve --resume " + dir).code, 0) << "a consistent copy resumes";
 }
 

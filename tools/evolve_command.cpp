@@ -1,12 +1,14 @@
 // ubot evolve: the runs of an experiment in parallel, every generation saved
 // so that a killed experiment resumes bit-identically (docs/experiments.md).
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 
 #include "commands.hpp"
+#include "search/file_io.hpp"
 #include "evolve_command.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
@@ -66,11 +68,14 @@ std::vector<std::string> givenOptionNames(const CLI::App* command) {
 void printSummary(const ubot::Evolution& evolution) {
   const ubot::Experiment& e = evolution.experiment();
   std::vector<double> best;
-  std::size_t complete = 0;
+  std::size_t complete = 0, all_failed = 0;
   for (const search::RunOutcome& r : evolution.outcomes()) {
     if (!r.done) continue;
     ++complete;
-    best.push_back(r.best.value_or(-std::numeric_limits<double>::infinity()));
+    if (r.best && std::isfinite(*r.best))
+      best.push_back(*r.best);
+    else
+      ++all_failed;  // every evaluation diverged (or failed otherwise): no distance to report
   }
   std::cout << std::fixed << std::setprecision(4);
   std::cout << e.options.algorithm << " on " << e.oracle->robot().name << " (" << e.options.controller
@@ -81,6 +86,7 @@ void printSummary(const ubot::Evolution& evolution) {
     std::cout << " m, median " << search::stats::median(best) << " m, max "
               << *std::max_element(best.begin(), best.end()) << " m";
   }
+  if (all_failed > 0) std::cout << "; " << all_failed << " run(s) with every evaluation failed (diverged)";
   std::cout << "\nwrote " << evolution.dir() << "\n";
 }
 
@@ -108,6 +114,12 @@ int runEvolve(EvolveArguments& a) {
   hooks.stop_requested = [] { return InterruptGuard::requested(); };
   try {
     evolution.evolve(hooks);
+  } catch (const search::WriteError&) {
+    progress.finish();
+    std::cerr << "evolve: a save failed; every run keeps its last complete generation. Once the disk takes writes "
+                 "again, continue with: ubot evolve --resume "
+              << evolution.dir() << "\n";
+    throw;
   } catch (...) {
     progress.finish();
     throw;

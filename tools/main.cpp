@@ -9,6 +9,7 @@
 #include "evolve_command.hpp"
 #include "patterns_command.hpp"
 #include "report_command.hpp"
+#include "search/file_io.hpp"
 #include "stats_command.hpp"
 #include "ubot/module_description.hpp"
 
@@ -77,6 +78,9 @@ int main(int argc, char** argv) {
   } catch (const ubot::InputError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";
     return 2;
+  } catch (const ubot::search::WriteError& e) {
+    std::cerr << "ubot: error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "ubot: internal error: " << e.what() << "\n";
     return 1;

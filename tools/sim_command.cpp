@@ -97,8 +97,11 @@ int runSim(const SimOptions& o) {
     for (std::size_t k = 0; k < res.cog.size(); ++k)
       cog.push_back({{"t", (k + 1) * d.sample_period}, {"x", res.cog[k].x}, {"y", res.cog[k].y}});
     j["cog"] = cog;
-    for (int b = 1; b <= 4; ++b) j["behaviours"][std::to_string(b)] = ubot::behaviour(b, res.cog);
-    j["distance"] = dist;
+    // A diverged robot has no behaviour or distance (null), only its frozen
+    // path up to the failure.
+    for (int b = 1; b <= 4; ++b)
+      j["behaviours"][std::to_string(b)] = res.failed ? nlohmann::json() : nlohmann::json(ubot::behaviour(b, res.cog));
+    j["distance"] = res.failed ? nlohmann::json() : nlohmann::json(dist);
     j["failed"] = res.failed;
     if (res.failed) j["failed_time"] = res.failed_time;
     j["mean_contacts"] = res.mean_contacts;
@@ -117,10 +120,17 @@ int runSim(const SimOptions& o) {
   const char* names[] = {"centre trajectory", "speed projection", "end position", "distance"};
   for (int b = 1; b <= 4; ++b) {
     std::cout << "behaviour " << b << " (" << names[b - 1] << "):";
-    for (double x : ubot::behaviour(b, res.cog)) std::cout << ' ' << x;
+    if (res.failed) {
+      std::cout << " n/a (diverged)";
+    } else {
+      for (double x : ubot::behaviour(b, res.cog)) std::cout << ' ' << x;
+    }
     std::cout << "\n";
   }
-  std::cout << "distance: " << dist << " m\n";
+  if (res.failed)
+    std::cout << "distance: n/a (diverged)\n";
+  else
+    std::cout << "distance: " << dist << " m\n";
   std::cout << std::setprecision(3) << "mean contact points: " << res.mean_contacts << "\nwall time: " << wall
             << " s\n";
   return 0;

@@ -43,7 +43,7 @@ void addStatsCommand(CLI::App& app, StatsOptions& o) {
 namespace {
 
 std::string fixed(double x, int digits) {
-  if (std::isnan(x)) return "n/a";
+  if (!std::isfinite(x)) return "n/a";  // e.g. a run in which every evaluation failed
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", digits, x);
   return text;

@@ -17,7 +17,7 @@ namespace ubot {
 inline nlohmann::json parseCommentedJson(const std::string& text, const std::string& file) {
   try {
     return nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number past double's range
     throw InputError(file + ": not valid JSON: " + e.what());
   }
 }

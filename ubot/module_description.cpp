@@ -31,6 +31,10 @@ ModuleDescription loadModuleDescription(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the module description file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parseModuleDescription(text, path);
+}
+
+ModuleDescription parseModuleDescription(const std::string& text, const std::string& path) {
   const json doc = parseCommentedJson(text, path);
   const Reader root(path, doc);
   ModuleDescription d;

@@ -46,13 +46,15 @@ struct ModuleDescription {
   double rest_height = 0.04;  // module frame height in the zero pose
 };
 
-// Reads and checks the file; throws InputError.
 // The time step and episode length a module file or option may ask for: the
 // engine is tested stable up to dt = 0.01 s.
 inline constexpr double kMaxTimeStep = 0.01;         // s
 inline constexpr double kMaxEpisodeSeconds = 3600;  // s
 
+// Reads and checks the file; throws InputError.
 ModuleDescription loadModuleDescription(const std::string& path);
+// The same from the file's text; `path` names it in errors.
+ModuleDescription parseModuleDescription(const std::string& text, const std::string& path);
 
 // The data directory: $UBOT_DATA_DIR, else the one compiled in.
 std::string dataDirectory();
