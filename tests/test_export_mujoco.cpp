@@ -179,7 +179,9 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, MujocoLoads,
 // Long worms and every catalogue robot step for 2 s under a travelling wave on
 // their servos without MuJoCo running out of contact or constraint buffers.
 TEST(MujocoExport, BigRobotsStepWithoutFullBuffers) {
-  for (const std::string name : {"worm-16", "worm-32", "four-legged", "long-cross", "snake-like"}) {
+  std::vector<std::string> names = ubot::catalogueNames();
+  names.push_back("worm-32");
+  for (const std::string& name : names) {
     const ubot::Robot r = ubot::buildNamedRobot(desc(), name);
     const Loaded l = load(ubot::exportMjcf(r), name + ".xml");
     ASSERT_TRUE(l.m) << name;
@@ -191,6 +193,7 @@ TEST(MujocoExport, BigRobotsStepWithoutFullBuffers) {
     }
     EXPECT_EQ(l.d->warning[mjWARN_CONTACTFULL].number, 0) << name << ": contact buffer full";
     EXPECT_EQ(l.d->warning[mjWARN_CNSTRFULL].number, 0) << name << ": constraint buffer full";
+    for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(l.d->warning[w].number, 0) << name << ": MuJoCo warning " << w;
     EXPECT_GT(l.d->ncon, 0) << name << " lies on the ground";
   }
 }

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libtbb-dev libfcl-dev libccd-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libbullet-dev libmujoco-dev
-  librsvg2-bin
+  librsvg2-bin liburdfdom-tools clang
   libjs-three libjs-chart.js chromium-headless-shell libpng-dev
 )
 
