@@ -13,10 +13,22 @@
 
 namespace ubot::search {
 
+namespace {
+
+// A path that names no place to write is the user's input (exit 2); any other
+// failure to open is the environment's (exit 1).
+[[noreturn]] void cannotOpen(const std::string& path, const char* what, int err) {
+  const std::string message = path + ": " + what + ": " + std::strerror(err);
+  if (err == ENOENT || err == ENOTDIR || err == EISDIR || err == ENAMETOOLONG) throw InputError(message);
+  throw WriteError(message);
+}
+
+}  // namespace
+
 void writeFileAtomically(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw WriteError(path + ": cannot write: " + std::strerror(errno));
+  if (fd < 0) cannotOpen(path, "cannot write", errno);
   std::size_t done = 0;
   while (done < content.size()) {
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
@@ -59,7 +71,7 @@ void writeFileIfChanged(const std::string& path, const std::string& content) {
 
 void appendToFile(const std::string& path, const std::string& content) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND);
-  if (fd < 0) throw WriteError(path + ": cannot open to append: " + std::strerror(errno));
+  if (fd < 0) cannotOpen(path, "cannot open to append", errno);
   std::size_t written = 0;
   while (written < content.size()) {
     const ::ssize_t n = ::write(fd, content.data() + written, content.size() - written);

@@ -1,7 +1,8 @@
 #pragma once
 // Whole-file reads and crash-safe writes, for experiment directories and
-// reports. A failed read throws ubot::InputError, a failed write (full disk,
-// read-only directory) WriteError; both name the file.
+// reports. A failed read, or a path with no directory to write into, throws
+// ubot::InputError; any other failed write (full disk, read-only directory)
+// WriteError; both name the file.
 #include <cstdint>
 #include <nlohmann/json_fwd.hpp>
 #include <stdexcept>

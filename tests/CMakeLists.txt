@@ -26,6 +26,14 @@ if(NOT UBOT_CHECK_URDF)
   message(STATUS "check_urdf NOT found (Debian: liburdfdom-tools): test_export_urdf_check is not built")
   list(FILTER UBOT_TEST_SOURCES EXCLUDE REGEX "/test_export_urdf_check\\.cpp$")
 endif()
+# The "quick" label: the tests of what reads and writes files (the command
+# line, experiments, faults, the search) that CI also runs under the address
+# and undefined-behaviour sanitizers (tools/test.sh --sanitize ... --quick);
+# target quick_tests builds just them.
+set(UBOT_QUICK_TESTS test_cli test_evolve_cli test_damaged_files_cli test_write_faults test_divergence_cli
+    test_module_file test_configuration test_configuration_cli test_option_ranges_cli)
+add_custom_target(quick_tests)
+add_dependencies(quick_tests ubot ubot_write_faults)
 foreach(src IN LISTS UBOT_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
@@ -52,11 +60,15 @@ foreach(src IN LISTS UBOT_TEST_SOURCES)
                                                UBOT_HAVE_BULLET=$<BOOL:${UBOT_HAVE_BULLET}>
                                                UBOT_MUJOCO_VERSION="${mujoco_VERSION}")
   endif()
-  if(UBOT_LONG_TESTS)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-  else()
-    gtest_discover_tests(${name} TEST_FILTER "-Long*:*.Long*" DISCOVERY_TIMEOUT 60)
+  set(discover DISCOVERY_TIMEOUT 60)
+  if(NOT UBOT_LONG_TESTS)
+    list(APPEND discover TEST_FILTER "-Long*:*.Long*")
   endif()
+  if(name IN_LIST UBOT_QUICK_TESTS)
+    list(APPEND discover PROPERTIES LABELS quick)
+    add_dependencies(quick_tests ${name})
+  endif()
+  gtest_discover_tests(${name} ${discover})
 endforeach()
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/search/CMakeLists.txt")

@@ -15,6 +15,8 @@ foreach(h IN LISTS UBOT_FUZZ_HARNESSES)
   else()
     target_sources(${target} PRIVATE replay_main.cpp)
     add_test(NAME FuzzCorpus.${h} COMMAND ${target} "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h}")
+    set_tests_properties(FuzzCorpus.${h} PROPERTIES LABELS quick)
+    add_dependencies(quick_tests ${target})
   endif()
 endforeach()
 # Writes the run-files seeds (states, tables of a few short runs) into a folder.
