@@ -25,8 +25,9 @@ fi
 build="$root/build-sanitize-${2//,/-}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DUBOT_SANITIZE="$2" >/dev/null
 cmake --build "$build" -j "$jobs" ${quick:+--target quick_tests}
-# Any report fails the test that caused it. TBB is not built with -fsanitize=thread:
-# its internal synchronisation is suppressed (tests/sanitizers/tsan.supp).
+# Any report fails the test that caused it. Debian's libtbb is not built with
+# -fsanitize=thread: the calls it makes are ignored (tests/sanitizers/tsan.supp);
+# what ThreadSanitizer still reports is in docs/reliability.md.
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp"
