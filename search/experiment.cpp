@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "search/file_io.hpp"
+#include "search/json_integer.hpp"
 
 namespace ubot::search {
 
@@ -82,7 +83,7 @@ json readExperimentRecord(const std::string& dir) {
   if (!fs::exists(file)) bad("--resume " + dir + ": no experiment.json there; not a directory written by ubot evolve");
   json stored = readJsonFile(file, "--resume");
   if (!stored.is_object() || stored.value("format", "") != kExperimentFormat ||
-      stored.value("version", 0) != kExperimentVersion || !stored.contains("options"))
+      !stored.contains("version") || integerFromJson<int>(stored["version"]) != kExperimentVersion || !stored.contains("options"))
     bad(file + ": not an experiment of this ubot evolve (format '" + std::string(kExperimentFormat) + "', version " +
         std::to_string(kExperimentVersion) + ")");
   return stored;

@@ -3,11 +3,13 @@
 #include <charconv>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "search/experiment.hpp"
 #include "search/file_io.hpp"
+#include "search/json_integer.hpp"
 #include "search/run_files.hpp"
 
 namespace ubot::search {
@@ -76,9 +78,14 @@ ExperimentSummary readExperiment(const std::string& dir, std::size_t top) {
     const nlohmann::json& j = s.record;
     if (j.value("format", "") != kExperimentFormat) bad(file + ": not an experiment written by ubot evolve");
     s.algorithm = j.at("search").at("algorithm").get<std::string>();
-    s.behaviour_dim = j.at("behaviour").at("dimension").get<std::size_t>();
+    const auto count = [&](const nlohmann::json& v, const char* field) {
+      const std::optional<std::size_t> n = integerFromJson<std::size_t>(v);
+      if (!n) bad(file + ": field '" + field + "' must be a non-negative integer");
+      return *n;
+    };
+    s.behaviour_dim = count(j.at("behaviour").at("dimension"), "behaviour.dimension");
     if (j.contains("descriptors")) s.descriptor_names = j.at("descriptors").get<std::vector<std::string>>();
-    s.generations = j.at("generations_per_run").get<std::size_t>();
+    s.generations = count(j.at("generations_per_run"), "generations_per_run");
     runs = j.at("runs").size();
   } catch (const nlohmann::json::exception& e) {
     bad(file + ": " + e.what());

@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <type_traits>
 #include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "search/hexfloat.hpp"
+#include "search/json_integer.hpp"
 #include "search/run.hpp"
 
 namespace ubot::search {
@@ -65,8 +68,23 @@ std::vector<double> doublesAt(const json& object, const char* key, const std::st
 
 template <class T>
 T valueAt(const json& object, const char* key, const std::string& where) {
+  const json& value = at(object, key, where);
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    const std::optional<T> n = integerFromJson<T>(value);
+    if (!n) throw std::invalid_argument("run state: '" + where + key + "' must be an integer within range");
+    return *n;
+  } else if constexpr (std::is_same_v<T, std::vector<std::size_t>>) {
+    if (!value.is_array()) throw std::invalid_argument("run state: '" + where + key + "' must be an array");
+    std::vector<std::size_t> out;
+    for (const json& v : value) {
+      const std::optional<std::size_t> n = integerFromJson<std::size_t>(v);
+      if (!n) throw std::invalid_argument("run state: '" + where + key + "' must hold non-negative integers");
+      out.push_back(*n);
+    }
+    return out;
+  }
   try {
-    return at(object, key, where).get<T>();
+    return value.get<T>();
   } catch (const json::exception& e) {
     throw std::invalid_argument("run state: '" + where + key + "': " + e.what());
   }

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <type_traits>
 
 #include "search/file_io.hpp"
+#include "search/json_integer.hpp"
 #include "search/run_files.hpp"
 #include "ubot/catalogue.hpp"
 #include "ubot/oracle_problem.hpp"
@@ -173,18 +175,34 @@ json givenOptionsJson(const EvolveOptions& o) {
 
 EvolveOptions optionsFromJson(const json& j, const std::string& file) {
   EvolveOptions o;
+  // Integers checked before conversion: get<long>() of 1e77 is undefined.
+  const auto integer = [&](const char* field, auto& out) {
+    const auto n = search::integerFromJson<std::remove_reference_t<decltype(out)>>(j.at(field));
+    if (!n) bad(file + ": field 'options." + field + "' must be an integer within range");
+    out = *n;
+  };
   try {
+    for (const char* field : {"behaviour", "particles", "generations", "runs", "seed", "k", "novelty-generations"})
+      if (!j.contains(field)) bad(file + ": field 'options." + field + "' is missing");
     o.robot = j.at("robot").get<std::string>();
     o.controller = j.at("controller").get<std::string>();
     o.algorithm = j.at("algorithm").get<std::string>();
-    o.behaviour = j.at("behaviour").get<int>();
-    o.particles = j.at("particles").get<long>();
-    o.generations = j.at("generations").get<long>();
-    o.runs = j.at("runs").get<long>();
-    o.seed = j.at("seed").get<std::uint64_t>();
-    o.k = j.at("k").is_null() ? -1 : j.at("k").get<long>();
+    integer("behaviour", o.behaviour);
+    integer("particles", o.particles);
+    integer("generations", o.generations);
+    integer("runs", o.runs);
+    integer("seed", o.seed);
+    if (j.at("k").is_null()) {
+      o.k = -1;
+    } else {
+      integer("k", o.k);
+    }
     o.radius = j.at("radius").is_null() ? -1.0 : j.at("radius").get<double>();
-    o.novelty_generations = j.at("novelty-generations").is_null() ? -1 : j.at("novelty-generations").get<long>();
+    if (j.at("novelty-generations").is_null()) {
+      o.novelty_generations = -1;
+    } else {
+      integer("novelty-generations", o.novelty_generations);
+    }
     o.seconds = j.at("seconds").get<double>();
     o.module_file = j.at("module").get<std::string>();
   } catch (const json::exception& err) {
