@@ -60,12 +60,7 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 }
 
 void writeFileIfChanged(const std::string& path, const std::string& content) {
-  std::ifstream in(path, std::ios::binary);
-  if (in) {
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (s.str() == content) return;
-  }
+  if (std::ifstream(path).good() && readWholeFile(path, "") == content) return;
   writeFileAtomically(path, content);
 }
 

@@ -4,7 +4,6 @@
 // root link and every other link a child once.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -19,15 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-cli::Result checkUrdf(const std::string& path) {
-  const std::string cmd = std::string(UBOT_CHECK_URDF) + " " + path + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+cli::Result checkUrdf(const std::string& path) { return cli::runCommand(std::string(UBOT_CHECK_URDF) + " " + path); }
 
 std::size_t count(const std::string& text, const std::string& part) {
   std::size_t n = 0;

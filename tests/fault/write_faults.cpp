@@ -90,31 +90,23 @@ bool refused(const char* path, int flags) {
 
 extern "C" {
 
-int open(const char* path, int flags, ...) {
-  mode_t mode = 0;
-  if (flags & O_CREAT) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = static_cast<mode_t>(va_arg(ap, int));
-    va_end(ap);
+// open and open64: the same, through the real function of that name.
+#define UBOT_FAULTY_OPEN(name)                                          \
+  int name(const char* path, int flags, ...) {                          \
+    mode_t mode = 0;                                                    \
+    if (flags & O_CREAT) {                                              \
+      va_list ap;                                                       \
+      va_start(ap, flags);                                              \
+      mode = static_cast<mode_t>(va_arg(ap, int));                      \
+      va_end(ap);                                                       \
+    }                                                                   \
+    if (refused(path, flags)) return -1;                                \
+    static const auto real = next<int (*)(const char*, int, ...)>(#name); \
+    return opened(real(path, flags, mode), path, flags);                \
   }
-  if (refused(path, flags)) return -1;
-  static const auto real = next<int (*)(const char*, int, ...)>("open");
-  return opened(real(path, flags, mode), path, flags);
-}
-
-int open64(const char* path, int flags, ...) {
-  mode_t mode = 0;
-  if (flags & O_CREAT) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = static_cast<mode_t>(va_arg(ap, int));
-    va_end(ap);
-  }
-  if (refused(path, flags)) return -1;
-  static const auto real = next<int (*)(const char*, int, ...)>("open64");
-  return opened(real(path, flags, mode), path, flags);
-}
+UBOT_FAULTY_OPEN(open)
+UBOT_FAULTY_OPEN(open64)
+#undef UBOT_FAULTY_OPEN
 
 int mkdir(const char* path, mode_t mode) {
   if (refused(path, O_CREAT)) return -1;
