@@ -8,11 +8,12 @@
 namespace ubot::search {
 namespace {
 
-constexpr std::array<std::pair<Algorithm, std::string_view>, 4> kAlgorithmNames{{
+constexpr std::array<std::pair<Algorithm, std::string_view>, 5> kAlgorithmNames{{
     {Algorithm::ob_pso, "ob-pso"},
     {Algorithm::bsb_pso, "bsb-pso"},
     {Algorithm::spso, "spso"},
     {Algorithm::hybrid, "hybrid"},
+    {Algorithm::random, "random"},
 }};
 
 std::string allowedAlgorithms() {

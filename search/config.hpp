@@ -15,9 +15,10 @@ enum class Algorithm {
   bsb_pso,  // behaviour-sparseness-based PSO (novelty search)
   spso,     // species-based PSO (Li 2004), fitness = objective
   hybrid,   // BSB-PSO, then OB-PSO seeded from the archive's best
+  random,   // random search: every generation a new uniform sample, the baseline
 };
 
-// "ob-pso", "bsb-pso", "spso", "hybrid". Throws std::invalid_argument naming
+// "ob-pso", "bsb-pso", "spso", "hybrid", "random". Throws std::invalid_argument naming
 // the field and the allowed values for anything else.
 Algorithm parseAlgorithm(std::string_view name);
 std::string_view to_string(Algorithm algorithm);

@@ -165,6 +165,8 @@ void SearchRun::step() {
 
   if (config_.algorithm == Algorithm::hybrid && generation_ == config_.hybrid.novelty_generations)
     startObjectivePhase();
+  else if (!done() && config_.algorithm == Algorithm::random)
+    redrawPositions(swarm_, problem_->lower(), problem_->upper(), rng_);
   else if (!done())
     moveSwarm(swarm_, problem_->lower(), problem_->upper(), config_.pso, guide, rng_, problem_->periodicFlags());
 }

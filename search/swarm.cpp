@@ -23,12 +23,16 @@ Swarm makeSwarm(std::size_t particles, std::span<const double> lower,
   s.velocity.resize(particles * s.genes);
   s.pbest.assign(particles, Individual{});
   s.pbest_fitness.assign(particles, -std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < particles; ++i) {
-    auto x = s.x(i);
-    for (std::size_t j = 0; j < s.genes; ++j) x[j] = rng.uniform(lower[j], upper[j]);
-  }
+  redrawPositions(s, lower, upper, rng);
   randomiseVelocities(s, lower, upper, velocityLimits(lower, upper, velocity_fraction), rng);
   return s;
+}
+
+void redrawPositions(Swarm& swarm, std::span<const double> lower, std::span<const double> upper, Rng& rng) {
+  for (std::size_t i = 0; i < swarm.size; ++i) {
+    auto x = swarm.x(i);
+    for (std::size_t j = 0; j < swarm.genes; ++j) x[j] = rng.uniform(lower[j], upper[j]);
+  }
 }
 
 void randomiseVelocities(Swarm& swarm, std::span<const double> lower, std::span<const double> upper,

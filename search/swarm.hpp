@@ -52,6 +52,10 @@ void moveSwarm(Swarm& swarm, std::span<const double> lower, std::span<const doub
                 const PsoParams& params, std::span<const std::size_t> guide, Rng& rng,
                 const std::vector<bool>& periodic = {});
 
+// Random search's move: every position redrawn uniformly in the box
+// (particle-major, one draw per component); velocities are left as they are.
+void redrawPositions(Swarm& swarm, std::span<const double> lower, std::span<const double> upper, Rng& rng);
+
 // x wrapped into [lower, upper) by whole ranges.
 double wrapPeriodic(double x, double lower, double upper);
 

@@ -182,7 +182,7 @@ TEST(EvolveCli, ResumingAFinishedExperimentChangesNothing) {
 
 TEST(EvolveCli, BadArgumentsGetOneLineNamingTheOptionAndExitCode2) {
   const std::string dir = freshDir("bad");
-  expectUsageError(kTiny + "--algorithm pso --out " + dir, "--algorithm: unknown 'pso'; allowed: ob-pso, bsb-pso, spso, hybrid");
+  expectUsageError(kTiny + "--algorithm pso --out " + dir, "--algorithm: unknown 'pso'; allowed: ob-pso, bsb-pso, spso, hybrid, random");
   expectUsageError(kTiny + "--out " + dir, "--algorithm is required");
   expectUsageError(kTiny + "--algorithm bsb-pso --behaviour 5 --out " + dir, "--behaviour 5: allowed 1, 2, 3, 4");
   expectUsageError(kRobot + "--algorithm ob-pso --particles 0 --out " + dir, "--particles 0: allowed 1 .. 100000");

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libtbb-dev libfcl-dev libccd-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libbullet-dev libmujoco-dev
-  librsvg2-bin liburdfdom-tools clang
+  librsvg2-bin liburdfdom-tools clang dpkg-dev
   libjs-three libjs-chart.js chromium-headless-shell libpng-dev
 )
 

@@ -23,13 +23,17 @@ if [ $# -lt 2 ] || [ $# -gt 3 ] || { [ $# -eq 3 ] && [ -z "$quick" ]; } || [ "$1
 fi
 "$root/tools/deps.sh"
 build="$root/build-sanitize-${2//,/-}"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DUBOT_SANITIZE="$2" >/dev/null
+tbb=()
+if [[ "$2" == *thread* ]]; then
+  # ThreadSanitizer must see TBB's own synchronisation: link a TBB built with it.
+  "$root/tools/tsan_tbb.sh" "$build/onetbb"
+  tbb=(-DTBB_DIR="$build/onetbb/lib/cmake/TBB")
+fi
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DUBOT_SANITIZE="$2" "${tbb[@]}" >/dev/null
 cmake --build "$build" -j "$jobs" ${quick:+--target quick_tests}
-# Any report fails the test that caused it. Debian's libtbb is not built with
-# -fsanitize=thread: the calls it makes are ignored (tests/sanitizers/tsan.supp);
-# what ThreadSanitizer still reports is in docs/reliability.md.
+# Any report fails the test that caused it; nothing is suppressed.
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp"
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 1500 ${quick:+-L quick}

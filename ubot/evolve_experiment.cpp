@@ -33,11 +33,11 @@ std::string absolute(const std::string& path) {
 }
 
 search::Algorithm algorithmFrom(const std::string& name) {
-  if (name.empty()) bad("--algorithm is required; allowed: ob-pso, bsb-pso, spso, hybrid");
+  if (name.empty()) bad("--algorithm is required; allowed: ob-pso, bsb-pso, spso, hybrid, random");
   try {
     return search::parseAlgorithm(name);
   } catch (const std::invalid_argument&) {
-    bad("--algorithm: unknown '" + name + "'; allowed: ob-pso, bsb-pso, spso, hybrid");
+    bad("--algorithm: unknown '" + name + "'; allowed: ob-pso, bsb-pso, spso, hybrid, random");
   }
 }
 

@@ -129,7 +129,8 @@ TEST(Experiment, SavesDoNotGrowWithTheGenerations) {
 }
 
 TEST(Experiment, StoppedAndResumedGivesTheBytesOfAnUninterruptedOne) {
-  for (const Algorithm a : {Algorithm::ob_pso, Algorithm::bsb_pso, Algorithm::spso, Algorithm::hybrid}) {
+  for (const Algorithm a :
+       {Algorithm::ob_pso, Algorithm::bsb_pso, Algorithm::spso, Algorithm::hybrid, Algorithm::random}) {
     const ExperimentPlan p = plan(a, 3);
     const std::string whole = freshDir("whole"), cut = freshDir("cut");
     started(p, whole).evolve(1);
