@@ -1,6 +1,6 @@
-# The PSO family: OB-PSO, BSB-PSO (novelty), SPSO, hybrid; resumable runs,
-# experiments of replicate runs saved every generation, statistics. It knows
-# nothing about physics: problems come in through search/problem.hpp.
+# The PSO family: OB-PSO, BSB-PSO (novelty), SPSO, hybrid, and random search;
+# resumable runs, experiments of replicate runs saved every generation,
+# statistics and verdicts. It knows nothing about physics: problems come in through search/problem.hpp.
 add_library(ubot_search
   config.cpp
   config_json.cpp
@@ -21,6 +21,7 @@ add_library(ubot_search
   species.cpp
   stats.cpp
   swarm.cpp
+  verdicts.cpp
 )
 # Headers are included as "search/....hpp".
 target_include_directories(ubot_search PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -3,11 +3,13 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <exception>
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <utility>
 #include <stdexcept>
 
 #include "search/file_io.hpp"
@@ -188,9 +190,30 @@ std::vector<RunOutcome> ExperimentRunner::outcomes() const {
 
 const SearchRun& ExperimentRunner::run(std::size_t r) const { return *slots_.at(r)->run; }
 
+bool ExperimentRunner::runDone(std::size_t r) const { return slots_.at(r)->run->done(); }
+
+void ExperimentRunner::advanceRun(std::size_t r) {
+  Slot& slot = *slots_.at(r);
+  slot.run->step();
+  saveRun(slot.files, *slot.run, plan_.layout);
+}
+
 void ExperimentRunner::evolve(std::size_t concurrent, const ExperimentHooks& hooks) {
-  const std::size_t runs = slots_.size();
-  const int workers = static_cast<int>(std::max<std::size_t>(1, std::min(concurrent, runs)));
+  PoolHooks pool;
+  if (hooks.generation_saved)
+    pool.generation_saved = [&](std::size_t, std::size_t run, double best) { hooks.generation_saved(run, best); };
+  pool.stop_requested = hooks.stop_requested;
+  evolveTogether({this}, concurrent, pool);
+}
+
+void evolveTogether(const std::vector<ExperimentRunner*>& experiments, std::size_t concurrent,
+                    const PoolHooks& hooks) {
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (experiment, run), unfinished ones
+  for (std::size_t e = 0; e < experiments.size(); ++e)
+    for (std::size_t r = 0; r < experiments[e]->plan().runs; ++r)
+      if (!experiments[e]->runDone(r)) jobs.emplace_back(e, r);
+  if (jobs.empty()) return;
+  const int workers = static_cast<int>(std::max<std::size_t>(1, std::min(concurrent, jobs.size())));
   const auto stopRequested = [&] { return hooks.stop_requested && hooks.stop_requested(); };
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
@@ -202,12 +225,12 @@ void ExperimentRunner::evolve(std::size_t concurrent, const ExperimentHooks& hoo
       [&](const tbb::blocked_range<int>& range) {
         for (int w = range.begin(); w != range.end(); ++w) {
           try {
-            for (std::size_t r = next++; r < runs; r = next++) {
-              SearchRun& run = *slots_[r]->run;
-              while (!run.done() && !stop && !stopRequested()) {
-                run.step();
-                saveRun(slots_[r]->files, run, plan_.layout);
-                if (hooks.generation_saved) hooks.generation_saved(r, run.best().objective);
+            for (std::size_t j = next++; j < jobs.size(); j = next++) {
+              const auto [e, r] = jobs[j];
+              ExperimentRunner& experiment = *experiments[e];
+              while (!experiment.runDone(r) && !stop && !stopRequested()) {
+                experiment.advanceRun(r);
+                if (hooks.generation_saved) hooks.generation_saved(e, r, experiment.run(r).best().objective);
               }
             }
           } catch (...) {

@@ -85,11 +85,29 @@ class ExperimentRunner {
   // exception from a run stops the others and is rethrown.
   void evolve(std::size_t concurrent, const ExperimentHooks& hooks = {});
 
+  // Evaluates run r's next generation and saves it (r not done).
+  void advanceRun(std::size_t r);
+  bool runDone(std::size_t r) const;
+
  private:
   struct Slot;
   ExperimentPlan plan_;
   std::string dir_;
   std::vector<std::unique_ptr<Slot>> slots_;
 };
+
+// Several experiments evolved as one pool of runs, so that every thread stays
+// busy until the last run of the last experiment (`ubot reproduce`):
+// `concurrent` workers, each taking the next unfinished (experiment, run) in
+// order and evolving it to its end. The results are those of evolving each
+// experiment alone. Returns early, everything saved, when stop_requested says
+// so; an exception from a run stops the others and is rethrown.
+struct PoolHooks {
+  // May be called from several threads at once.
+  std::function<void(std::size_t experiment, std::size_t run, double best_objective)> generation_saved;
+  std::function<bool()> stop_requested;
+};
+void evolveTogether(const std::vector<ExperimentRunner*>& experiments, std::size_t concurrent,
+                    const PoolHooks& hooks = {});
 
 }  // namespace ubot::search

@@ -176,4 +176,22 @@ MannWhitney mannWhitneyU(std::span<const double> x, std::span<const double> y, b
   return {u, z, std::erfc(std::fabs(z) / std::sqrt(2.0))};
 }
 
+double fisherExactP(unsigned a, unsigned b, unsigned c, unsigned d) {
+  const double row = a + b, col = a + c, n = static_cast<double>(a) + b + c + d;
+  // log P(X = x) for X hypergeometric: x of the first row among the first column.
+  const auto logP = [&](double x) {
+    return std::lgamma(row + 1) - std::lgamma(x + 1) - std::lgamma(row - x + 1) + std::lgamma(n - row + 1) -
+           std::lgamma(col - x + 1) - std::lgamma(n - row - col + x + 1) - std::lgamma(n + 1) +
+           std::lgamma(col + 1) + std::lgamma(n - col + 1);
+  };
+  const double lo = std::max(0.0, col - (n - row)), hi = std::min(row, col);
+  const double seen = logP(a);
+  double p = 0.0;
+  for (double x = lo; x <= hi; x += 1.0) {
+    const double lp = logP(x);
+    if (lp <= seen + 1e-7) p += std::exp(lp);
+  }
+  return std::min(1.0, p);
+}
+
 }  // namespace ubot::search::stats

@@ -40,4 +40,11 @@ struct MannWhitney {
 MannWhitney mannWhitneyU(std::span<const double> x, std::span<const double> y,
                            bool continuity = true);
 
+// Fisher's exact test of the 2 × 2 table [[a, b], [c, d]] (rows: two
+// samples; columns: with and without a property), two-sided as R's
+// fisher.test: the sum of the hypergeometric probabilities, margins fixed,
+// of every table no more likely than the one seen (within a relative 1e-7).
+// Its odds ratio is not computed.
+double fisherExactP(unsigned a, unsigned b, unsigned c, unsigned d);
+
 }  // namespace ubot::search::stats

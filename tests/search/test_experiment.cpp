@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "search/experiment.hpp"
@@ -126,6 +127,44 @@ TEST(Experiment, SavesDoNotGrowWithTheGenerations) {
   EXPECT_LT(state_bytes.back(), state_bytes[1] + 200);
   for (std::size_t g = 0; g + 1 < results_seen.size(); ++g) EXPECT_FALSE(results_seen[g]) << g;
   EXPECT_TRUE(results_seen.back());
+}
+
+TEST(Experiment, APoolOfExperimentsGivesTheBytesOfEachAlone) {
+  const ExperimentPlan a = plan(Algorithm::bsb_pso, 3), b = plan(Algorithm::random, 2);
+  const std::string alone_a = freshDir("alone-a"), alone_b = freshDir("alone-b");
+  started(a, alone_a).evolve(1);
+  started(b, alone_b).evolve(1);
+  const std::string pool_a = freshDir("pool-a"), pool_b = freshDir("pool-b");
+  {
+    ExperimentRunner ra = started(a, pool_a), rb = started(b, pool_b);
+    // Stopped part-way, then resumed as a pool of two.
+    std::atomic<int> saved{0};
+    PoolHooks hooks;
+    std::map<std::size_t, int> per_experiment;
+    std::mutex m;
+    hooks.generation_saved = [&](std::size_t e, std::size_t, double) {
+      const std::lock_guard<std::mutex> lock(m);
+      ++per_experiment[e];
+      ++saved;
+    };
+    hooks.stop_requested = [&] { return saved >= 7; };
+    evolveTogether({&ra, &rb}, 2, hooks);
+    EXPECT_LT(ra.generationsDone() + rb.generationsDone(), 60u);
+  }
+  ExperimentRunner ra(a, pool_a, sphereFactory(), ExperimentRunner::Mode::resume);
+  ExperimentRunner rb(b, pool_b, sphereFactory(), ExperimentRunner::Mode::resume);
+  std::map<std::size_t, int> per_experiment;
+  std::mutex m;
+  PoolHooks hooks;
+  hooks.generation_saved = [&](std::size_t e, std::size_t, double) {
+    const std::lock_guard<std::mutex> lock(m);
+    ++per_experiment[e];
+  };
+  const std::size_t left = 60 - ra.generationsDone() - rb.generationsDone();
+  evolveTogether({&ra, &rb}, 3, hooks);
+  EXPECT_EQ(static_cast<std::size_t>(per_experiment[0] + per_experiment[1]), left);
+  EXPECT_EQ(filesOf(pool_a), filesOf(alone_a));
+  EXPECT_EQ(filesOf(pool_b), filesOf(alone_b));
 }
 
 TEST(Experiment, StoppedAndResumedGivesTheBytesOfAnUninterruptedOne) {

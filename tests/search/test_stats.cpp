@@ -1,4 +1,5 @@
 // Statistics against values from R (4.x) and closed forms.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -102,6 +103,50 @@ TEST(Stats, MannWhitneyHollanderWolfeMatchesR) {
 TEST(Stats, MannWhitneyAllTied) {
   const std::vector<double> x{1.0, 1.0}, y{1.0, 1.0, 1.0};
   EXPECT_EQ(mannWhitneyU(x, y).p, 1.0);
+}
+
+}  // namespace
+}  // namespace ubot::search::stats
+
+namespace ubot::search::stats {
+namespace {
+
+// Exact binomial coefficient for the small tables below.
+double choose(unsigned n, unsigned k) {
+  double c = 1.0;
+  for (unsigned i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+  return c;
+}
+
+// The same test the slow way: every table with the margins, counted exactly.
+double fisherByEnumeration(unsigned a, unsigned b, unsigned c, unsigned d) {
+  const unsigned row = a + b, col = a + c, n = a + b + c + d;
+  const auto p = [&](unsigned x) { return choose(row, x) * choose(n - row, col - x) / choose(n, col); };
+  double sum = 0.0;
+  for (unsigned x = col > n - row ? col - (n - row) : 0; x <= std::min(row, col); ++x)
+    if (p(x) <= p(a) * (1 + 1e-7)) sum += p(x);
+  return sum;
+}
+
+TEST(Stats, FisherExactMatchesR) {
+  // ?fisher.test: TeaTasting, matrix(c(3, 1, 1, 3), 2): p = 34/70 = 0.4857.
+  EXPECT_NEAR(fisherExactP(3, 1, 1, 3), 34.0 / 70.0, 1e-12);
+  // Convictions, matrix(c(2, 10, 15, 3), 2): p-value = 0.0005367.
+  EXPECT_NEAR(fisherExactP(2, 15, 10, 3), 0.0005367, 5e-8);
+  // A table at the most likely margin split gives 1; an empty column too.
+  EXPECT_DOUBLE_EQ(fisherExactP(5, 5, 5, 5), 1.0);
+  EXPECT_DOUBLE_EQ(fisherExactP(0, 30, 0, 30), 1.0);
+}
+
+TEST(Stats, FisherExactAgreesWithEnumeration) {
+  for (unsigned a = 0; a <= 12; a += 3)
+    for (unsigned b = 0; b <= 12; b += 4)
+      for (unsigned c = 0; c <= 12; c += 5)
+        for (unsigned d = 1; d <= 13; d += 6)
+          EXPECT_NEAR(fisherExactP(a, b, c, d), fisherByEnumeration(a, b, c, d), 1e-10) << a << b << c << d;
+  // The paper's Table 3: 11/30 against 1/30 and 4/30 (docs/reproduction.md).
+  EXPECT_NEAR(fisherExactP(11, 19, 1, 29), 0.0024658610, 1e-9);
+  EXPECT_NEAR(fisherExactP(11, 19, 4, 26), 0.0716183701, 1e-9);
 }
 
 }  // namespace
