@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <future>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "cli_runner.hpp"
 
@@ -45,18 +44,27 @@ struct Body {
   nlohmann::json areas;  // id -> [x, y, w, h]
 };
 
+// Plain string search, not std::regex: the two pages are read on two threads,
+// and libstdc++'s regex compiler fills a shared ctype cache without a lock.
 std::string attribute(const std::string& tag, const std::string& name) {
-  std::smatch m;
-  if (!std::regex_search(tag, m, std::regex(" " + name + "=\"([^\"]*)\""))) return "<absent>";
-  return std::regex_replace(std::string(m[1]), std::regex("&quot;"), "\"");
+  const std::string key = " " + name + "=\"";
+  const std::size_t at = tag.find(key);
+  if (at == std::string::npos) return "<absent>";
+  const std::size_t from = at + key.size(), to = tag.find('"', from);
+  if (to == std::string::npos) return "<absent>";
+  std::string value = tag.substr(from, to - from);
+  for (std::size_t q = value.find("&quot;"); q != std::string::npos; q = value.find("&quot;", q + 1))
+    value.replace(q, 6, "\"");
+  return value;
 }
 
 Body renderedBody(const std::string& url, const std::string& profile, int width, int height) {
   const std::string dom = output(chromium(profile, width, height) + " --dump-dom '" + url + "'");
-  std::smatch m;
   Body b;
-  if (!std::regex_search(dom, m, std::regex("<body[^>]*>"))) return {"<no body>", "", nullptr};
-  const std::string tag = m[0];
+  const std::size_t open = dom.find("<body");
+  const std::size_t close = open == std::string::npos ? open : dom.find('>', open);
+  if (close == std::string::npos) return {"<no body>", "", nullptr};
+  const std::string tag = dom.substr(open, close + 1 - open);
   b.ready = attribute(tag, "data-ready");
   b.errors = attribute(tag, "data-errors");
   const std::string areas = attribute(tag, "data-areas");

@@ -4,6 +4,8 @@ target_link_libraries(ubot PRIVATE ubot_robots CLI11::CLI11 nlohmann_json::nlohm
 target_sources(ubot PRIVATE draw_command.cpp export_command.cpp)
 # ubot evolve and ubot stats: the search over the fitness oracle (docs/search.md).
 target_sources(ubot PRIVATE evolve_command.cpp interrupt.cpp progress.cpp stats_command.cpp)
+# ubot reproduce: a grid of experiments and the verdicts on its claims (docs/reproduction.md).
+target_sources(ubot PRIVATE reproduce_command.cpp)
 # ubot classify: locomotion patterns of gaits (docs/patterns.md).
 target_sources(ubot PRIVATE classify_command.cpp patterns_command.cpp)
 # ubot report and ubot view: HTML pages of a study and of one gait (docs/report.md).

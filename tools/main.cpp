@@ -9,6 +9,7 @@
 #include "evolve_command.hpp"
 #include "patterns_command.hpp"
 #include "report_command.hpp"
+#include "reproduce_command.hpp"
 #include "search/file_io.hpp"
 #include "stats_command.hpp"
 #include "ubot/module_description.hpp"
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   tools::addReportCommand(app, report);
   tools::ViewOptions view;
   tools::addViewCommand(app, view);
+  tools::ReproduceArguments reproduce;
+  tools::addReproduceCommand(app, reproduce);
   tools::BenchOptions bench;
   tools::addBenchCommand(app, bench);
   // An unknown command word: say which ones there are.
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("patterns")) return tools::runPatterns(patterns);
     if (app.got_subcommand("report")) return tools::runReport(report);
     if (app.got_subcommand("view")) return tools::runView(view);
+    if (app.got_subcommand("reproduce")) return tools::runReproduce(reproduce);
     if (app.got_subcommand("bench")) return tools::runBench(bench);
   } catch (const ubot::InputError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";

@@ -30,12 +30,13 @@ std::string formatDuration(double s) {
   return text;
 }
 
-Progress::Progress(std::size_t total, std::size_t done, std::vector<double> best)
+Progress::Progress(std::size_t total, std::size_t done, std::vector<double> best, std::string label)
     : terminal_(::isatty(STDERR_FILENO) == 1),
       total_(total),
       done_at_start_(done),
       done_(done),
       best_(std::move(best)),
+      label_(std::move(label)),
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 
@@ -55,7 +56,7 @@ std::string Progress::line(bool bar) const {
     std::snprintf(best_text, sizeof best_text, "--");
   std::snprintf(text, sizeof text, "%zu/%zu generations (%3.0f%%), best distance %s, elapsed %s, ETA %s", done_,
                 total_, 100.0 * fraction, best_text, formatDuration(elapsed).c_str(), eta.c_str());
-  std::string out = bar ? "[" : "evolve: ";
+  std::string out = bar ? "[" : label_ + ": ";
   if (bar) {
     constexpr int kWidth = 24;
     const int filled = static_cast<int>(std::floor(fraction * kWidth));
@@ -63,7 +64,12 @@ std::string Progress::line(bool bar) const {
     out.append(static_cast<std::size_t>(kWidth - filled), '.');
     out += "] ";
   }
-  return out + text;
+  return out + text + (note_.empty() ? "" : ", " + note_);
+}
+
+void Progress::note(std::string text) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  note_ = std::move(text);
 }
 
 void Progress::generationDone(std::size_t run, double best_objective) {

@@ -14,10 +14,12 @@ class Progress {
  public:
   // total: generations of all runs; done: already completed (resumed) ones;
   // best: per run, the best objective of the generations already done.
-  Progress(std::size_t total, std::size_t done, std::vector<double> best);
+  Progress(std::size_t total, std::size_t done, std::vector<double> best, std::string label = "evolve");
 
   void generationDone(std::size_t run, double best_objective);
   void finish();  // ends the bar's line
+  // Text added to the line from now on (e.g. experiments complete); thread-safe.
+  void note(std::string text);
 
  private:
   std::string line(bool bar) const;
@@ -28,6 +30,8 @@ class Progress {
   const std::size_t done_at_start_;
   std::size_t done_;
   std::vector<double> best_;
+  const std::string label_;
+  std::string note_;
   const std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;
 };

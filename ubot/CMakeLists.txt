@@ -24,6 +24,9 @@ add_library(ubot_robots
   pattern_census.cpp
   pattern_clusters.cpp
   stats_report.cpp
+  reproduction_grid.cpp
+  reproduction.cpp
+  reproduction_verdicts.cpp
 )
 # ubot report and ubot view: self-contained HTML pages (docs/report.md).
 target_sources(ubot_robots PRIVATE

@@ -30,6 +30,7 @@ class Evolution {
   std::size_t generationsDone() const { return runner_->generationsDone(); }
   std::vector<search::RunOutcome> outcomes() const { return runner_->outcomes(); }
   const search::ExperimentRunner& runner() const { return *runner_; }
+  search::ExperimentRunner& runner() { return *runner_; }
 
   // Evolves every unfinished run on threads() threads; returns when all are
   // done or hooks.stop_requested said so (every run's last generation saved).

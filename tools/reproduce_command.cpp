@@ -1,0 +1,99 @@
+// ubot reproduce: the experiments of a grid as one pool of runs, then the verdicts.
+#include "reproduce_command.hpp"
+
+#include <csignal>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <mutex>
+
+#include "interrupt.hpp"
+#include "progress.hpp"
+#include "search/file_io.hpp"
+#include "ubot/reproduction_verdicts.hpp"
+
+namespace tools {
+
+void addReproduceCommand(CLI::App& app, ReproduceArguments& a) {
+  ubot::ReproduceOptions& o = a.options;
+  CLI::App* c = app.add_subcommand("reproduce", "Run a grid of experiments (the paper's study) and decide its claims");
+  c->footer(
+      "Runs every experiment of GRID in DIR/NAME (resumable: run the same command again after a crash or Ctrl-C;\n"
+      "finished experiments are skipped), all runs of all experiments sharing the threads, then writes\n"
+      "DIR/verdicts.md, DIR/verdicts.csv and DIR/experiments.csv. Grid format and verdict rules: docs/reproduction.md.\n"
+      "Example: ubot reproduce ubot/data/grids/paper.json --runs 10 --generations 100 --out paper-10x100");
+  c->add_option("grid", o.grid, "Grid file (e.g. ubot/data/grids/paper.json)")->required();
+  c->add_option("--out", o.out, "Directory of the study (created; a folder per experiment)")->required();
+  c->add_option("--runs", o.scale.runs, "Replicate runs of every experiment (default: the grid's)")
+      ->check(CLI::Range(1L, 1000L));
+  c->add_option("--generations", o.scale.generations, "Generations per run (default: the grid's)")
+      ->check(CLI::Range(1L, 1000000L));
+  c->add_option("--particles", o.scale.particles, "Swarm size (default: the grid's)")->check(CLI::Range(2L, 10000L));
+  c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it")
+      ->check(CLI::Range(1, 1024));
+  c->add_flag("--verdicts-only", a.verdicts_only,
+              "Evolve nothing: decide the claims on the complete runs already in DIR");
+}
+
+int runReproduce(const ReproduceArguments& a) {
+  ubot::Reproduction study(a.options);
+  const std::size_t n = study.experimentCount();
+  std::size_t started = 0, done = study.experimentsDone();
+  for (std::size_t i = 0; i < n; ++i) started += study.experiment(i).generationsDone() == 0 ? 1 : 0;
+  std::cerr << "reproduce: " << n << " experiments (" << done << " complete, " << n - done - started
+            << " part-way, " << started << " not begun), " << study.totalGenerations() << " run-generations; "
+            << study.threads() << " threads -> " << study.dir() << "\n";
+
+  if (!a.verdicts_only && done < n) {
+    std::vector<std::size_t> offset;  // of each experiment's runs in one list
+    std::vector<double> best;
+    for (std::size_t i = 0; i < n; ++i) {
+      offset.push_back(best.size());
+      for (const auto& r : study.experiment(i).outcomes())
+        best.push_back(r.best.value_or(-std::numeric_limits<double>::infinity()));
+    }
+    InterruptGuard guard;
+    Progress progress(study.totalGenerations(), study.generationsDone(), best, "reproduce");
+    progress.note(std::to_string(done) + "/" + std::to_string(n) + " experiments complete");
+    std::vector<std::size_t> left(n);
+    for (std::size_t i = 0; i < n; ++i) left[i] = study.experiment(i).totalGenerations() - study.experiment(i).generationsDone();
+    std::mutex m;
+    ubot::search::PoolHooks hooks;
+    hooks.generation_saved = [&](std::size_t e, std::size_t r, double objective) {
+      {
+        const std::lock_guard<std::mutex> lock(m);
+        if (--left[e] == 0) progress.note(std::to_string(++done) + "/" + std::to_string(n) + " experiments complete");
+      }
+      progress.generationDone(offset[e] + r, objective);
+    };
+    hooks.stop_requested = [] { return InterruptGuard::requested(); };
+    try {
+      study.evolve(hooks);
+    } catch (...) {
+      progress.finish();
+      std::cerr << "reproduce: stopped; every run keeps its last complete generation. Continue with the same command.\n";
+      throw;
+    }
+    progress.finish();
+    if (InterruptGuard::requested()) {
+      const int sig = InterruptGuard::signal();
+      std::cerr << "reproduce: stopped by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+                << " with every run's last generation saved; run the same command again to continue\n";
+      return 128 + sig;
+    }
+  }
+  std::cerr << "reproduce: deciding the claims (re-simulating the gaits the pattern claims need)\n";
+  const ubot::VerdictReport report = ubot::decideClaims(study.grid(), study.dir());
+  ubot::writeVerdicts(report);
+  std::map<ubot::search::Verdict, int> tally;
+  for (const ubot::ClaimResult& c : report.claims) ++tally[c.decision.verdict];
+  for (const ubot::ClaimResult& c : report.claims)
+    std::cout << c.claim.id << ": " << ubot::search::to_string(c.decision.verdict) << " (" << c.decision.reason << ")\n";
+  std::cout << tally[ubot::search::Verdict::reproduced] << " reproduced, "
+            << tally[ubot::search::Verdict::not_reproduced] << " not reproduced, "
+            << tally[ubot::search::Verdict::inconclusive] << " inconclusive\nwrote " << study.dir()
+            << "/verdicts.md, verdicts.csv, experiments.csv\n";
+  return 0;
+}
+
+}  // namespace tools
