@@ -105,6 +105,21 @@ TEST(ReproductionGrid, ScaleOnTheCommandLineReplacesTheGrids) {
   }
 }
 
+TEST(ReproductionGrid, OnlyKeepsTheSelectedExperimentsAndTheClaimsOnThemAlone) {
+  const ReproductionGrid g = selectExperiments(readGrid(kGrids + "paper.json"), {"fig7-worm8-wave-*"});
+  EXPECT_EQ(g.experiments.size(), 6u);
+  // Figure 7's worm-8 wave claims (4), Figure 8's (7) and the rolling one.
+  EXPECT_EQ(g.claims.size(), 12u);
+  EXPECT_EQ(g.claims.size() + g.claims_left_out.size(), 46u);
+  for (const GridClaim& c : g.claims) {
+    std::vector<std::string> uses = c.experiments;
+    for (const std::string& x : {c.a, c.b, c.baseline})
+      if (!x.empty()) uses.push_back(x);
+    for (const std::string& x : uses) EXPECT_EQ(x.rfind("fig7-worm8-wave-", 0), 0u) << c.id << " uses " << x;
+  }
+  EXPECT_THROW((void)selectExperiments(g, {"nothing-*"}), InputError);
+}
+
 TEST(ReproductionGrid, SeedsComeFromTheNameNotThePosition) {
   const ReproductionGrid a = readGrid(writeGrid("a.json", grid(kTwo, "")));
   const ReproductionGrid b = readGrid(writeGrid("b.json", grid(

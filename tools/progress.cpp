@@ -41,13 +41,18 @@ Progress::Progress(std::size_t total, std::size_t done, std::vector<double> best
       last_print_(start_) {}
 
 std::string Progress::line(bool bar) const {
-  const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
+  double fraction = total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
   double best = -std::numeric_limits<double>::infinity();
   for (double b : best_) best = std::max(best, b);
   const double elapsed = seconds(std::chrono::steady_clock::now() - start_);
   const std::size_t new_done = done_ - done_at_start_;
   std::string eta = "--";
-  if (new_done > 0) eta = formatDuration(elapsed / static_cast<double>(new_done) * static_cast<double>(total_ - done_));
+  if (!weight_.empty()) {
+    // Cost-weighted: a generation of worm-16 is not one of worm-4.
+    if (weight_done_ > 0) eta = formatDuration(elapsed / weight_done_ * (weight_left_ - weight_done_));
+  } else if (new_done > 0) {
+    eta = formatDuration(elapsed / static_cast<double>(new_done) * static_cast<double>(total_ - done_));
+  }
   char text[256];
   char best_text[32];
   if (std::isfinite(best))
@@ -67,6 +72,13 @@ std::string Progress::line(bool bar) const {
   return out + text + (note_.empty() ? "" : ", " + note_);
 }
 
+void Progress::weigh(std::vector<double> per_run, double left) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  weight_ = std::move(per_run);
+  weight_left_ = left;
+  weight_done_ = 0;
+}
+
 void Progress::note(std::string text) {
   std::lock_guard<std::mutex> lock(mutex_);
   note_ = std::move(text);
@@ -76,6 +88,7 @@ void Progress::generationDone(std::size_t run, double best_objective) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++done_;
   best_[run] = best_objective;
+  if (!weight_.empty()) weight_done_ += weight_[run];
   const auto now = std::chrono::steady_clock::now();
   const double since = seconds(now - last_print_);
   if (terminal_) {

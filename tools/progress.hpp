@@ -20,6 +20,9 @@ class Progress {
   void finish();  // ends the bar's line
   // Text added to the line from now on (e.g. experiments complete); thread-safe.
   void note(std::string text);
+  // What a generation of each run costs (e.g. robot-steps), for the ETA and
+  // the bar when runs differ; `left`: the cost still to do. Unset: all equal.
+  void weigh(std::vector<double> per_run, double left);
 
  private:
   std::string line(bool bar) const;
@@ -32,6 +35,8 @@ class Progress {
   std::vector<double> best_;
   const std::string label_;
   std::string note_;
+  std::vector<double> weight_;
+  double weight_left_ = 0, weight_done_ = 0;
   const std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;
 };

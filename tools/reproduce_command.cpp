@@ -31,6 +31,9 @@ void addReproduceCommand(CLI::App& app, ReproduceArguments& a) {
   c->add_option("--particles", o.scale.particles, "Swarm size (default: the grid's)")->check(CLI::Range(2L, 10000L));
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it")
       ->check(CLI::Range(1, 1024));
+  c->add_option("--only", o.only,
+                "Run only the experiments whose names match these shell patterns (e.g. 'fig7-worm8-wave-*'); "
+                "claims that need others are left out");
   c->add_flag("--verdicts-only", a.verdicts_only,
               "Evolve nothing: decide the claims on the complete runs already in DIR");
 }
@@ -56,7 +59,16 @@ int runReproduce(const ReproduceArguments& a) {
     Progress progress(study.totalGenerations(), study.generationsDone(), best, "reproduce");
     progress.note(std::to_string(done) + "/" + std::to_string(n) + " experiments complete");
     std::vector<std::size_t> left(n);
-    for (std::size_t i = 0; i < n; ++i) left[i] = study.experiment(i).totalGenerations() - study.experiment(i).generationsDone();
+    std::vector<double> cost;  // robot-steps of a generation, per run
+    double cost_left = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const ubot::Experiment& x = study.experiment(i).experiment();
+      left[i] = study.experiment(i).totalGenerations() - study.experiment(i).generationsDone();
+      const double c = static_cast<double>(x.options.particles) * x.oracle->robot().modules * x.options.seconds;
+      cost.insert(cost.end(), x.plan.runs, c);
+      cost_left += c * static_cast<double>(left[i]);
+    }
+    progress.weigh(cost, cost_left);
     std::mutex m;
     ubot::search::PoolHooks hooks;
     hooks.generation_saved = [&](std::size_t e, std::size_t r, double objective) {

@@ -22,7 +22,7 @@ Reproduction::Reproduction(const ReproduceOptions& options) {
   if (options.out.empty()) throw InputError("--out DIR is required");
   if (options.threads < 0 || options.threads > 1024)
     throw InputError("--threads " + std::to_string(options.threads) + ": allowed 1 .. 1024");
-  grid_ = readGrid(options.grid, options.scale);
+  grid_ = selectExperiments(readGrid(options.grid, options.scale), options.only);
   dir_ = fs::absolute(options.out).lexically_normal().string();
   threads_ = options.threads > 0 ? options.threads
                                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -19,6 +19,7 @@ struct ReproduceOptions {
   std::string out;   // DIR: one folder per experiment, modules/, verdicts.md, verdicts.csv
   GridScale scale;   // runs, generations, particles replacing the grid's (> 0)
   int threads = 0;   // 0: every core
+  std::vector<std::string> only;  // run only these experiments (shell patterns); empty: all
 };
 
 class Reproduction {

@@ -1,5 +1,7 @@
 #include "ubot/reproduction_grid.hpp"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <set>
@@ -95,6 +97,30 @@ std::string claimTestName(ClaimTest t) {
 
 std::uint64_t experimentSeed(std::uint64_t grid_seed, const std::string& name) {
   return grid_seed + search::fnv1a64(name);  // unsigned: wraps mod 2^64
+}
+
+ReproductionGrid selectExperiments(ReproductionGrid grid, const std::vector<std::string>& patterns) {
+  if (patterns.empty()) return grid;
+  std::set<std::string> kept;
+  for (const std::string& p : patterns) {
+    bool matched = false;
+    for (const GridExperiment& e : grid.experiments)
+      if (::fnmatch(p.c_str(), e.name.c_str(), 0) == 0) kept.insert(e.name), matched = true;
+    if (!matched) throw InputError("--only '" + p + "': matches no experiment of " + grid.file);
+  }
+  std::erase_if(grid.experiments, [&](const GridExperiment& e) { return !kept.count(e.name); });
+  std::vector<GridClaim> claims;
+  for (GridClaim& c : grid.claims) {
+    std::vector<std::string> needs = c.experiments;
+    for (const std::string* x : {&c.a, &c.b, &c.baseline})
+      if (!x->empty()) needs.push_back(*x);
+    if (std::all_of(needs.begin(), needs.end(), [&](const std::string& n) { return kept.count(n) > 0; }))
+      claims.push_back(std::move(c));
+    else
+      grid.claims_left_out.push_back(c.id);
+  }
+  grid.claims = std::move(claims);
+  return grid;
 }
 
 const GridExperiment& gridExperiment(const ReproductionGrid& g, const std::string& name) {

@@ -60,6 +60,8 @@ struct ReproductionGrid {
   std::vector<GridExperiment> experiments;
   std::vector<GridClaim> claims;
   std::vector<RandomFraction> random_fraction;
+  // Claims left out by selectExperiments: an experiment they need was not selected.
+  std::vector<std::string> claims_left_out;
 };
 
 // Reads and checks a grid file: every field, every name a claim uses, every
@@ -77,6 +79,11 @@ std::uint64_t experimentSeed(std::uint64_t grid_seed, const std::string& name);
 // The module file text of a variant: its base with `set` applied, checked by
 // reading it back as a module file (InputError naming the variant's field).
 std::string moduleVariantText(const ModuleVariant& v, const std::string& grid_file);
+
+// The grid cut to the experiments whose names match one of the shell
+// patterns (fnmatch: "fig7-worm8-wave-*"), and the claims all of whose
+// experiments are kept. InputError when a pattern matches nothing.
+ReproductionGrid selectExperiments(ReproductionGrid grid, const std::vector<std::string>& patterns);
 
 const GridExperiment& gridExperiment(const ReproductionGrid& g, const std::string& name);
 

@@ -271,7 +271,13 @@ std::string verdictsMarkdown(const VerdictReport& r) {
   for (const ClaimResult& c : r.claims) ++tally[c.decision.verdict];
   md << "**" << tally[search::Verdict::reproduced] << " reproduced, " << tally[search::Verdict::not_reproduced]
      << " not reproduced, " << tally[search::Verdict::inconclusive] << " inconclusive** of " << r.claims.size()
-     << " claims.\n\n## Claims\n\n";
+     << " claims.";
+  if (!g.claims_left_out.empty()) {
+    md << " Not decided, since their experiments were not run (--only): ";
+    for (std::size_t i = 0; i < g.claims_left_out.size(); ++i) md << (i ? ", " : "") << g.claims_left_out[i];
+    md << ".";
+  }
+  md << "\n\n## Claims\n\n";
   md << "| claim | source | the paper | ours | tests | against random search | verdict |\n|---|---|---|---|---|---|---|\n";
   for (const ClaimResult& c : r.claims)
     md << "| " << c.claim.id << " | " << c.claim.source << " | " << c.claim.paper << " | " << c.ours << " | "
