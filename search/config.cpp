@@ -91,6 +91,9 @@ void validate(const Config& config) {
 
   const PsoParams& pso = config.pso;
   requirePositiveCount("pso.particles", pso.particles, 1);
+  if (pso.particles > kMaxParticles)
+    bad("pso.particles",
+        "must be at most " + std::to_string(kMaxParticles) + " (got " + std::to_string(pso.particles) + ")");
   if (usesNovelty(config.algorithm) && pso.particles < 2)
     bad("pso.particles", "must be at least 2 for " + std::string(to_string(config.algorithm)) +
                              ", so sparseness has a neighbour (got " + std::to_string(pso.particles) + ")");

@@ -23,6 +23,10 @@ enum class Algorithm {
 Algorithm parseAlgorithm(std::string_view name);
 std::string_view to_string(Algorithm algorithm);
 
+// The largest swarm validate() accepts (a state or config file cannot ask
+// for an allocation without bound); `ubot evolve --particles` allows the same.
+inline constexpr std::size_t kMaxParticles = 100000;
+
 struct PsoParams {
   std::size_t particles = 30;
   double inertia = 0.7298;            // w, Clerc–Kennedy constriction

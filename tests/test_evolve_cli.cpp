@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli_process.hpp"
+#include "same_files.hpp"
 #include "cli_runner.hpp"
 
 namespace {
@@ -33,16 +34,6 @@ void expectUsageError(const std::string& args, const std::string& message) {
   EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
   EXPECT_TRUE(contains(r.out, message)) << args << "\n" << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "one line: " << r.out;
-}
-
-void expectSameFiles(const std::string& a, const std::string& b) {
-  const auto fa = cli::filesOf(a), fb = cli::filesOf(b);
-  ASSERT_FALSE(fa.empty());
-  std::vector<std::string> na, nb;
-  for (const auto& [name, bytes] : fa) na.push_back(name);
-  for (const auto& [name, bytes] : fb) nb.push_back(name);
-  ASSERT_EQ(na, nb);
-  for (const auto& [name, bytes] : fa) EXPECT_TRUE(bytes == fb.at(name)) << name << " differs";
 }
 
 nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(cli::readFile(path)); }
@@ -93,7 +84,7 @@ TEST(EvolveCli, SameFilesAtOneAndTwoThreads) {
   const std::string args = kTiny + "--algorithm hybrid --behaviour 2 --generations 6 --runs 3 ";
   ASSERT_EQ(cli::run(args + "--threads 1 --out " + one).code, 0);
   ASSERT_EQ(cli::run(args + "--threads 2 --concurrent-runs 2 --out " + two).code, 0);
-  expectSameFiles(one, two);
+  cli::expectSameFiles(one, two);
 }
 
 // Waits until run 0 has saved at least `rows` generations; false if the
@@ -129,7 +120,7 @@ TEST(EvolveCli, KilledTwiceThenResumedGivesTheFilesOfAnUninterruptedRun) {
 
   const cli::Result r = cli::run("evolve --resume " + cut);
   ASSERT_EQ(r.code, 0) << r.out;
-  expectSameFiles(whole, cut);
+  cli::expectSameFiles(whole, cut);
 }
 
 TEST(EvolveCli, CtrlCStopsAfterSavingAGenerationWithExitCode130) {
@@ -149,7 +140,7 @@ TEST(EvolveCli, CtrlCStopsAfterSavingAGenerationWithExitCode130) {
   EXPECT_EQ(readJson(cut + "/run-000-state.json")["generation"], rows);
   const cli::Result r = cli::run("evolve --resume " + cut + " --threads 1");
   ASSERT_EQ(r.code, 0) << r.out;
-  expectSameFiles(whole, cut);
+  cli::expectSameFiles(whole, cut);
 }
 
 TEST(EvolveCli, SigtermStopsLikeCtrlCWithExitCode143) {
@@ -168,7 +159,7 @@ TEST(EvolveCli, SigtermStopsLikeCtrlCWithExitCode143) {
   EXPECT_EQ(readJson(cut + "/run-000-state.json")["generation"], rows);
   const cli::Result r = cli::run("evolve --resume " + cut);
   ASSERT_EQ(r.code, 0) << r.out;
-  expectSameFiles(whole, cut);
+  cli::expectSameFiles(whole, cut);
 }
 
 TEST(EvolveCli, ResumingAFinishedExperimentChangesNothing) {

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
+#include "cli_process.hpp"
 #include "cli_runner.hpp"
 
 namespace {
@@ -20,13 +20,6 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Every file under dir by relative path, the grid copy and verdicts
 // included, with dir's own name (which experiment.json and the verdicts
 // record) replaced by DIR, so that two studies can be compared.
@@ -35,7 +28,7 @@ std::map<std::string, std::string> tree(const fs::path& dir) {
   const std::string name = dir.string();
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
-    std::string text = readFile(e.path());
+    std::string text = cli::readFile(e.path());
     for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at))
       text.replace(at, name.size(), "DIR");
     files[fs::relative(e.path(), dir).string()] = text;
@@ -108,10 +101,10 @@ TEST(ReproduceCli, RunsTheGridAndDecidesEveryClaim) {
       EXPECT_TRUE(fs::exists(out / e / f)) << e << "/" << f;
   // The variant is a real module file, named by the experiment that uses it.
   ASSERT_TRUE(fs::exists(out / "modules" / "slippery.json"));
-  EXPECT_TRUE(cli::contains(readFile(out / "modules" / "slippery.json"), "\"ground_friction\": 0.3"));
-  EXPECT_TRUE(cli::contains(readFile(out / "rs" / "experiment.json"), (out / "modules" / "slippery.json").string()));
+  EXPECT_TRUE(cli::contains(cli::readFile(out / "modules" / "slippery.json"), "\"ground_friction\": 0.3"));
+  EXPECT_TRUE(cli::contains(cli::readFile(out / "rs" / "experiment.json"), (out / "modules" / "slippery.json").string()));
 
-  const auto rows = csvRows(readFile(out / "verdicts.csv"));
+  const auto rows = csvRows(cli::readFile(out / "verdicts.csv"));
   ASSERT_EQ(rows.size(), 8u);
   EXPECT_EQ(rows[0][0], "claim");
   EXPECT_EQ(rows[0][10], "verdict");
@@ -127,7 +120,7 @@ TEST(ReproduceCli, RunsTheGridAndDecidesEveryClaim) {
   // On a 3-generation budget the lower bound on the mean is at most 3, never
   // above 500: "more than 500" is refuted or left open, never reproduced.
   EXPECT_NE(by_id["ob-reach"][10], "reproduced");
-  const std::string md = readFile(out / "verdicts.md");
+  const std::string md = cli::readFile(out / "verdicts.md");
   for (const auto& [id, row] : by_id) EXPECT_TRUE(cli::contains(md, "| " + id + " |")) << id;
   EXPECT_TRUE(cli::contains(md, "## Random controllers past 0.05 m")) << md;
   EXPECT_TRUE(fs::exists(out / "experiments.csv"));
@@ -142,10 +135,10 @@ TEST(ReproduceCli, ItsPValueIsTheOneUbotStatsComputes) {
                                  " --threshold 0.05 --top 3 --csv " + csv.string());
   ASSERT_EQ(s.code, 0) << s.out;
   std::string student_p;
-  for (const auto& row : csvRows(readFile(csv)))
+  for (const auto& row : csvRows(cli::readFile(csv)))
     if (row.size() == 5 && row[3] == "student_p") student_p = row[4];
   ASSERT_FALSE(student_p.empty());
-  for (const auto& row : csvRows(readFile(out / "verdicts.csv")))
+  for (const auto& row : csvRows(cli::readFile(out / "verdicts.csv")))
     if (row[0] == "b1-better" || row[0] == "b1-same") {
       EXPECT_EQ(row[9], student_p) << row[0];
     }

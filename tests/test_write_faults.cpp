@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli_process.hpp"
+#include "same_files.hpp"
 #include "cli_runner.hpp"
 
 namespace {
@@ -37,16 +38,6 @@ std::string faultEnv(const std::string& dir, const std::string& extra) {
 
 long long bytesWritten(const std::string& file) { return std::stoll(cli::readFile(file)); }
 
-void expectSameFiles(const std::string& a, const std::string& b) {
-  const auto fa = cli::filesOf(a), fb = cli::filesOf(b);
-  ASSERT_FALSE(fa.empty());
-  ASSERT_EQ(fa.size(), fb.size());
-  for (const auto& [name, bytes] : fa) {
-    ASSERT_TRUE(fb.count(name)) << name << " missing";
-    EXPECT_TRUE(bytes == fb.at(name)) << name << " differs";
-  }
-}
-
 TEST(WriteFaults, FullDiskStopsNamingTheFileAndResumeEndsLikeAnUninterruptedRun) {
   const std::string whole = freshDir("enospc-whole"), count = freshDir("enospc-count.txt");
   // The whole run through the library, unlimited: it counts what is written.
@@ -73,7 +64,7 @@ TEST(WriteFaults, FullDiskStopsNamingTheFileAndResumeEndsLikeAnUninterruptedRun)
     }
     const cli::Result resumed = cli::run("evolve --resume " + cut);
     ASSERT_EQ(resumed.code, 0) << resumed.out;
-    expectSameFiles(whole, cut);
+    cli::expectSameFiles(whole, cut);
   }
 }
 

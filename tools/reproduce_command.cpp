@@ -28,7 +28,8 @@ void addReproduceCommand(CLI::App& app, ReproduceArguments& a) {
       ->check(CLI::Range(1L, 1000L));
   c->add_option("--generations", o.scale.generations, "Generations per run (default: the grid's)")
       ->check(CLI::Range(1L, 1000000L));
-  c->add_option("--particles", o.scale.particles, "Swarm size (default: the grid's)")->check(CLI::Range(2L, 10000L));
+  c->add_option("--particles", o.scale.particles, "Swarm size (default: the grid's)")
+      ->check(CLI::Range(1L, static_cast<long>(ubot::search::kMaxParticles)));
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it")
       ->check(CLI::Range(1, 1024));
   c->add_option("--only", o.only,

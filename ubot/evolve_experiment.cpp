@@ -80,7 +80,7 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   const search::Algorithm algorithm = algorithmFrom(o.algorithm);
   const bool novelty = search::usesNovelty(algorithm);
   if (o.behaviour < 1 || o.behaviour > 4) bad("--behaviour " + std::to_string(o.behaviour) + ": allowed 1, 2, 3, 4");
-  requireRange<long>("--particles", o.particles, novelty ? 2 : 1, 100000);
+  requireRange<long>("--particles", o.particles, novelty ? 2 : 1, static_cast<long>(search::kMaxParticles));
   requireRange<long>("--generations", o.generations, 1, 1000000);
   requireRange<long>("--runs", o.runs, 1, static_cast<long>(search::kMaxRuns));
   // A value given on the command line is checked as given: -1 there is an

@@ -54,7 +54,7 @@ struct Defaults {
 };
 
 void readScale(const JsonReader& r, Defaults& d, const std::string& grid_file) {
-  if (r.has("particles")) d.particles = count(r.at("particles"), 2, 10000);
+  if (r.has("particles")) d.particles = count(r.at("particles"), 1, static_cast<long>(search::kMaxParticles));
   if (r.has("runs")) d.runs = count(r.at("runs"), 1, static_cast<long>(search::kMaxRuns));
   if (r.has("generations")) d.generations = count(r.at("generations"), 1, 1000000);
   if (r.has("module")) d.module = fromGrid(r.at("module").text(), grid_file);

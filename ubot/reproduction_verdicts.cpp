@@ -143,7 +143,7 @@ ClaimResult decide(const VerdictReport& r, const GridClaim& c) {
     case ClaimTest::sooner: {
       out.decision = search::decideSooner(fa.reach, b->figures.reach, fa.summary.generations, g.paper);
       out.ours = c.a + " " + reachText(fa, g.threshold) + "; " + c.b + " " + reachText(b->figures, g.threshold);
-      out.tests = testsOf(censored(fa), censored(b->figures));
+      out.tests = "on generations to " + metres(g.threshold) + ": " + testsOf(censored(fa), censored(b->figures));
       break;
     }
     case ClaimTest::reach: {
@@ -166,14 +166,28 @@ ClaimResult decide(const VerdictReport& r, const GridClaim& c) {
     case ClaimTest::rolling: break;
   }
   if (!c.baseline.empty()) {
-    const search::ExperimentFigures& base = resultNamed(r, c.baseline).figures;
-    const auto against = [&](const std::string& name, const search::ExperimentFigures& f) {
-      if (f.best.size() < 2 || base.best.size() < 2) return name + " n/a";
-      return name + " " + num(f.best_mean, 2) + " (Student p " + pValue(stats::compare(f.best, base.best).student.p) +
-             ")";
-    };
-    out.baseline = "random " + meanSd(base.best) + "; " + against(c.a, fa);
-    if (b != nullptr) out.baseline += "; " + against(c.b, b->figures);
+    // Random search on the claim's own measure: diversity, pattern runs or distance.
+    const ExperimentResult& base = resultNamed(r, c.baseline);
+    if (c.test == ClaimTest::more_pattern_runs) {
+      if (base.patterns)
+        out.baseline = "random " + std::to_string(runsWithMoreThan(*base.patterns, c.more_than_patterns)) + "/" +
+                       std::to_string(base.patterns->runs.size()) + " runs";
+    } else {
+      const bool diversity = c.test == ClaimTest::more_diverse;
+      const auto measure = [&](const search::ExperimentFigures& f) -> const std::vector<double>& {
+        return diversity ? f.diversity : f.best;
+      };
+      const std::vector<double>& xr = measure(base.figures);
+      const auto against = [&](const std::string& name, const search::ExperimentFigures& f) {
+        const std::vector<double>& x = measure(f);
+        if (x.size() < 2 || xr.size() < 2) return name + " n/a";
+        return name + " " + num(stats::mean(x), diversity ? 3 : 2) + " (Student p " +
+               pValue(stats::compare(x, xr).student.p) + ")";
+      };
+      out.baseline = std::string(diversity ? "diversity: " : "best distance: ") + "random " +
+                     meanSd(xr, diversity ? 3 : 2) + "; " + against(c.a, fa);
+      if (b != nullptr) out.baseline += "; " + against(c.b, b->figures);
+    }
   }
   return out;
 }
@@ -234,10 +248,13 @@ VerdictReport decideClaims(const ReproductionGrid& grid, const std::string& dir)
   VerdictReport r;
   r.grid = grid;
   r.dir = dir;
-  std::set<std::string> need_patterns;  // name -> top results to classify
-  std::set<std::string> need_best_pattern;
+  std::set<std::string> need_patterns;      // classify each run's top results
+  std::set<std::string> need_best_pattern;  // classify each run's best
   for (const GridClaim& c : grid.claims) {
-    if (c.test == ClaimTest::more_pattern_runs) need_patterns.insert({c.a, c.b});
+    if (c.test == ClaimTest::more_pattern_runs) {
+      need_patterns.insert({c.a, c.b});
+      if (!c.baseline.empty()) need_patterns.insert(c.baseline);
+    }
     if (c.test == ClaimTest::rolling) need_best_pattern.insert(c.experiments.begin(), c.experiments.end());
   }
   const search::DiversitySpace space{"beh1_", "behaviour 1"};

@@ -217,6 +217,14 @@ TEST(BadConfig, ZeroParticles) {
   expectInvalid([&] { validate(c); }, {"pso.particles", "at least 2"});
 }
 
+TEST(BadConfig, ASwarmBeyondTheLimit) {
+  Config c;
+  c.pso.particles = kMaxParticles + 1;
+  expectInvalid([&] { validate(c); }, {"pso.particles", "at most 100000"});
+  c.pso.particles = kMaxParticles;
+  EXPECT_NO_THROW(validate(c));
+}
+
 TEST(BadConfig, ZeroNeighbours) {
   Config c;
   c.algorithm = Algorithm::bsb_pso;
