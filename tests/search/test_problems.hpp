@@ -5,10 +5,12 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numbers>
 #include <span>
 #include <vector>
 
+#include "search/config.hpp"
 #include "search/problem.hpp"
 
 namespace ubot::search::testing {
@@ -99,6 +101,18 @@ inline std::size_t countGlobalOptima(const std::vector<std::vector<double>>& can
     if (fresh) found.push_back(i);
   }
   return found.size();
+}
+
+// A run's configuration with the fields the tests vary; the rest default.
+inline Config runConfig(Algorithm algorithm, std::uint64_t seed, std::uint64_t run, std::size_t particles,
+                        std::size_t generations) {
+  Config c;
+  c.algorithm = algorithm;
+  c.seed = seed;
+  c.run = run;
+  c.pso.particles = particles;
+  c.generations = generations;
+  return c;
 }
 
 }  // namespace ubot::search::testing

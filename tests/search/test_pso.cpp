@@ -16,13 +16,7 @@ using testing::makeProblem;
 EvalResult minimise(double f) { return EvalResult{{}, -f, false, {}}; }
 
 Config obConfig(std::uint64_t run, std::size_t particles, std::size_t generations) {
-  Config c;
-  c.algorithm = Algorithm::ob_pso;
-  c.seed = 3;
-  c.run = run;
-  c.pso.particles = particles;
-  c.generations = generations;
-  return c;
+  return testing::runConfig(Algorithm::ob_pso, 3, run, particles, generations);
 }
 
 TEST(Pso, FindsSphereMinimumIn4D) {

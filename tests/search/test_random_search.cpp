@@ -14,13 +14,7 @@ namespace ubot::search {
 namespace {
 
 Config randomConfig(std::size_t particles, std::size_t generations, std::uint64_t run) {
-  Config c;
-  c.algorithm = Algorithm::random;
-  c.seed = 7;
-  c.run = run;
-  c.pso.particles = particles;
-  c.generations = generations;
-  return c;
+  return testing::runConfig(Algorithm::random, 7, run, particles, generations);
 }
 
 std::vector<double> positionsEvaluated(SearchRun& run) {
