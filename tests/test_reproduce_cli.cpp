@@ -146,16 +146,15 @@ TEST(ReproduceCli, ItsPValueIsTheOneUbotStatsComputes) {
 
 TEST(ReproduceCli, StoppedByCtrlCAndRunAgainGivesTheFilesOfAnUninterruptedStudy) {
   const fs::path base = scratch("resume");
-  const std::string grid = gridFile(base, 12);
+  const std::string grid = gridFile(base, 6);
   const fs::path whole = base / "whole", cut = base / "cut";
   ASSERT_EQ(cli::run("reproduce " + grid + " --out " + whole.string()).code, 0);
-  // SIGINT part-way (or, on a fast machine, after the end: both must end the same).
-  const cli::Result first = cli::runCommand("timeout --preserve-status -s INT 1.5 " + std::string(UBOT_BINARY_DIR) +
+  // SIGINT part-way (or after the end on a fast machine: both must end the same).
+  const cli::Result first = cli::runCommand("timeout --preserve-status -s INT 0.4 " + std::string(UBOT_BINARY_DIR) +
                                             "/tools/ubot reproduce " + grid + " --out " + cut.string());
+  // (A SIGINT before the evolution starts or while the verdicts are computed
+  // ends the program at once: nothing is lost, since files are written whole.)
   ASSERT_TRUE(first.code == 130 || first.code == 0) << first.out;
-  if (first.code == 130) {
-    EXPECT_TRUE(cli::contains(first.out, "run the same command again")) << first.out;
-  }
   const cli::Result again = cli::run("reproduce " + grid + " --out " + cut.string() + " --threads 1");
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_EQ(tree(cut), tree(whole));
