@@ -40,14 +40,13 @@ Decision tooFew(std::span<const double> a, std::span<const double> b) {
               "fewer than 2 complete runs (a " + std::to_string(a.size()) + ", b " + std::to_string(b.size()) + ")");
 }
 
-// Per run: generations to reach, a run that never did at budget + 1 (tied last).
-std::vector<double> censored(std::span<const std::optional<std::size_t>> reach, std::size_t budget) {
+}  // namespace
+
+std::vector<double> censoredGenerations(std::span<const std::optional<std::size_t>> reach, std::size_t budget) {
   std::vector<double> g;
   for (const auto& r : reach) g.push_back(static_cast<double>(r ? *r : budget + 1));
   return g;
 }
-
-}  // namespace
 
 std::string_view to_string(Verdict v) {
   switch (v) {
@@ -93,7 +92,7 @@ Decision decideSooner(std::span<const std::optional<std::size_t>> a, std::span<c
                       std::size_t budget, const PaperScale& paper) {
   if (a.empty() || b.empty())
     return make(Verdict::inconclusive, kNaN, "an experiment without complete runs");
-  const std::vector<double> ga = censored(a, budget), gb = censored(b, budget);
+  const std::vector<double> ga = censoredGenerations(a, budget), gb = censoredGenerations(b, budget);
   const stats::MannWhitney u = stats::mannWhitneyU(ga, gb);
   // U of a below its null mean: a's generations rank lower (sooner).
   const bool sooner = u.u < 0.5 * static_cast<double>(ga.size() * gb.size());

@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ubot::search {
 
@@ -35,6 +36,9 @@ Decision decideNoDifference(std::span<const double> a, std::span<const double> b
 // it, runs that never did tied at budget + 1.
 Decision decideSooner(std::span<const std::optional<std::size_t>> a, std::span<const std::optional<std::size_t>> b,
                       std::size_t budget, const PaperScale& paper);
+// Per run the generations to reach the threshold, a run that never did at
+// budget + 1 (tied last): what decideSooner ranks.
+std::vector<double> censoredGenerations(std::span<const std::optional<std::size_t>> reach, std::size_t budget);
 // a's mean generations to the threshold is paper_mean (more_than: exceeds it).
 Decision decideReach(std::span<const std::optional<std::size_t>> a, std::size_t budget, double paper_mean,
                      bool more_than);

@@ -80,9 +80,7 @@ const ExperimentResult& resultNamed(const VerdictReport& r, const std::string& n
 }
 
 std::vector<double> censored(const search::ExperimentFigures& f) {
-  std::vector<double> g;
-  for (const auto& x : f.reach) g.push_back(static_cast<double>(x ? *x : f.summary.generations + 1));
-  return g;
+  return search::censoredGenerations(f.reach, f.summary.generations);
 }
 
 ClaimResult decide(const VerdictReport& r, const GridClaim& c) {
