@@ -248,6 +248,12 @@ TEST(StatsCli, ComparesTwoExperimentsOnTheTerminalAndInCsv) {
   const cli::Result partial = cli::run("stats " + a + " " + b);
   ASSERT_EQ(partial.code, 0) << partial.out;
   EXPECT_TRUE(contains(partial.out, "(1 of 3 runs incomplete, left out)")) << partial.out;
+  // No run reached the threshold: their mean is not known, not 0.
+  const cli::Result unreached = cli::run("stats " + a + " --threshold 1000");
+  ASSERT_EQ(unreached.code, 0) << unreached.out;
+  const std::string row = unreached.out.substr(unreached.out.find('\n') + 1);
+  EXPECT_TRUE(contains(row.substr(0, row.find('\n')), " 0/3 ")) << unreached.out;
+  EXPECT_TRUE(contains(row.substr(0, row.find('\n')), " n/a ")) << unreached.out;
 }
 
 }  // namespace

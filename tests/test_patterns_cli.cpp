@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -26,6 +29,19 @@ std::string tinyExperiment() {
   return dir;
 }
 
+// The objective column of a run's results table at a rank (from 1).
+double objective(const std::string& dir, int run, int rank) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/run-%03d-results.csv", run);
+  std::ifstream in(dir + name);
+  std::string line;
+  for (int row = 0; row <= rank; ++row) std::getline(in, line);  // the header, then rank rows
+  std::istringstream cells(line);
+  std::string cell;
+  for (int column = 0; column < 4; ++column) std::getline(cells, cell, ',');  // rank,id,generation,objective
+  return std::stod(cell);
+}
+
 TEST(PatternsCli, CountsAddUp) {
   const std::string dir = tinyExperiment();
   const cli::Result r = run("patterns " + dir + " --top " + std::to_string(kTop) + " --json");
@@ -47,6 +63,16 @@ TEST(PatternsCli, CountsAddUp) {
     for (const auto& p : run["patterns"]) EXPECT_NE(p.get<std::string>(), "none");
   }
   EXPECT_EQ(results, listed);
+  // The distances per class: one entry per class with results, its count that
+  // class's frequency, the longest within the class's spread.
+  for (const auto& [name, d] : e["distances"].items()) {
+    EXPECT_EQ(d["results"], e["frequency"][name]) << name;
+    EXPECT_GE(d["max"].get<double>(), d["mean"].get<double>()) << name;
+    EXPECT_GE(d["max_rank"].get<int>(), 1) << name;
+    EXPECT_LE(d["max_rank"].get<int>(), kTop) << name;
+    EXPECT_DOUBLE_EQ(d["max"].get<double>(), objective(dir, d["max_run"], d["max_rank"])) << name;
+  }
+  for (const auto& [name, n] : e["frequency"].items()) EXPECT_EQ(e["distances"].contains(name), n.get<int>() > 0) << name;
   const cli::Result text = cli::run("patterns " + dir + " --top " + std::to_string(kTop));
   ASSERT_EQ(text.code, 0) << text.out;
   EXPECT_TRUE(contains(text.out, "runs with 0 / 1 / 2 / 3 / >3 patterns:"));

@@ -43,6 +43,25 @@ std::string classCounts(const std::vector<int>& counts) {
   return text;
 }
 
+nlohmann::json distancesJson(const std::vector<ubot::PatternDistance>& ds) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const ubot::PatternDistance& d : ds)
+    j[ubot::patternName(d.pattern)] = {{"results", d.results}, {"runs", d.runs}, {"mean", d.mean}, {"sd", d.sd},
+                                       {"max", d.max}, {"max_run", d.max_run}, {"max_rank", d.max_rank}};
+  return j;
+}
+
+// One line per class: how many results and runs, their distances, where the longest is.
+void printDistances(const std::vector<ubot::PatternDistance>& ds, const std::vector<ubot::ExperimentPatterns>& found,
+                    bool name_experiment) {
+  for (const ubot::PatternDistance& d : ds) {
+    std::printf("    %-16s %4zu results in %3zu runs, %.2f +- %.2f, max %.2f (", ubot::patternName(d.pattern).c_str(),
+                d.results, d.runs, d.mean, d.sd, d.max);
+    if (name_experiment) std::printf("%s ", found[d.max_experiment].dir.c_str());
+    std::printf("run %zu rank %zu)\n", d.max_run, d.max_rank);
+  }
+}
+
 nlohmann::json clustersJson(const ubot::CensusClusters& cc) {
   const ubot::GaitClusters& c = cc.clusters;
   nlohmann::json j{{"results", c.cluster.size()}, {"features", c.features}, {"k", c.k}};
@@ -112,6 +131,7 @@ int runPatterns(const PatternsOptions& o) {
       }
       for (int b = 0; b < 5; ++b) x["runs_with"][bins[b]] = e.runs_with[b];
       for (std::size_t p = 0; p < all.size(); ++p) x["frequency"][ubot::patternName(all[p])] = e.frequency[p];
+      x["distances"] = distancesJson(ubot::patternDistances({e}));
       j.push_back(x);
       continue;
     }
@@ -127,13 +147,16 @@ int runPatterns(const PatternsOptions& o) {
                 e.runs_with[2], e.runs_with[3], e.runs_with[4]);
     std::printf("  results per class:");
     for (std::size_t p = 0; p < all.size(); ++p) std::printf(" %s %d", ubot::patternName(all[p]).c_str(), e.frequency[p]);
-    std::printf("\n");
+    std::printf("\n  distance (m) per class:\n");
+    printDistances(ubot::patternDistances({e}), found, false);
   }
   if (!o.json && found.size() > 1) {
     std::printf("\ndistinct patterns per run, two-sided Mann-Whitney U (normal approximation):\n");
     for (const ubot::PatternCountTest& t : ubot::patternCountTests(found))
       std::printf("  %s (mean %.2f) vs %s (mean %.2f): U %.1f, p %.4f\n", found[t.a].dir.c_str(), t.mean_a,
                   found[t.b].dir.c_str(), t.mean_b, t.test.u, t.test.p);
+    std::printf("\ndistance (m) per class, the results of all %zu experiments together:\n", found.size());
+    printDistances(ubot::patternDistances(found), found, true);
   }
   if (!o.clusters) {
     if (o.json) std::cout << j.dump(2) << "\n";

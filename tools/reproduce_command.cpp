@@ -20,7 +20,8 @@ void addReproduceCommand(CLI::App& app, ReproduceArguments& a) {
   c->footer(
       "Runs every experiment of GRID in DIR/NAME (resumable: run the same command again after a crash or Ctrl-C;\n"
       "finished experiments are skipped), all runs of all experiments sharing the threads, then writes\n"
-      "DIR/verdicts.md, DIR/verdicts.csv and DIR/experiments.csv. Grid format and verdict rules: docs/reproduction.md.\n"
+      "DIR/verdicts.md, DIR/verdicts.csv and DIR/experiments.csv. Grid format: docs/grid-file.md; verdict rules:\n"
+      "docs/reproduction.md.\n"
       "Example: ubot reproduce ubot/data/grids/paper.json --runs 10 --generations 100 --out paper-10x100");
   c->add_option("grid", o.grid, "Grid file (e.g. ubot/data/grids/paper.json)")->required();
   c->add_option("--out", o.out, "Directory of the study (created; a folder per experiment)")->required();

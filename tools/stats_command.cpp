@@ -77,10 +77,14 @@ int runStats(const StatsOptions& o) {
     char reached[32];
     std::snprintf(reached, sizeof reached, "%zu/%zu", reach.reached, n);
     const std::string patterns = o.patterns ? "  " + fixed(ubot::meanPatternCount(report.patterns[e]), 2) : "";
+    // Figures of no runs are "n/a", never a 0 that reads as a measurement.
+    const auto known = [](bool any, const std::string& text) { return any ? text : std::string("n/a"); };
     std::printf("%-*s %-8s %4s  %-18s %8s  %10s %9s %9s  %9s%s\n", w, f.summary.dir.c_str(), f.summary.algorithm.c_str(),
-                runs, (fixed(f.best_mean, 4) + " ± " + fixed(f.best_sd, 4)).c_str(), fixed(f.best_median, 4).c_str(),
-                reached, n > 0 ? fixed(reach.mean_counting_budget, 1).c_str() : "n/a",
-                fixed(reach.mean_of_reached, 1).c_str(), fixed(f.diversity_mean, 4).c_str(), patterns.c_str());
+                runs, known(n > 0, fixed(f.best_mean, 4) + " ± " + fixed(f.best_sd, 4)).c_str(),
+                known(n > 0, fixed(f.best_median, 4)).c_str(), reached,
+                known(n > 0, fixed(reach.mean_counting_budget, 1)).c_str(),
+                known(reach.reached > 0, fixed(reach.mean_of_reached, 1)).c_str(),
+                known(n > 0, fixed(f.diversity_mean, 4)).c_str(), patterns.c_str());
     if (n < f.summary.runs.size())
       std::printf("  (%zu of %zu runs incomplete, left out)\n", f.summary.runs.size() - n, f.summary.runs.size());
   }

@@ -1,6 +1,7 @@
 #include "pattern_census.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 #include "evolve_experiment.hpp"
 #include "search/experiment_reader.hpp"
@@ -31,6 +32,7 @@ ExperimentPatterns experimentPatterns(const std::string& dir, std::size_t top) {
         r.results.push_back(g.pattern);
         r.features.push_back(g.features);
       }
+    r.distances = run.top_objectives;
     for (Pattern p : all)
       if (p != Pattern::None && std::find(r.results.begin(), r.results.end(), p) != r.results.end())
         r.distinct.push_back(p);
@@ -59,6 +61,33 @@ std::vector<PatternCountTest> patternCountTests(const std::vector<ExperimentPatt
       if (x.size() < 2 || y.size() < 2) continue;
       out.push_back({a, b, search::stats::mean(x), search::stats::mean(y), search::stats::mannWhitneyU(x, y)});
     }
+  return out;
+}
+
+std::vector<PatternDistance> patternDistances(const std::vector<ExperimentPatterns>& experiments) {
+  std::vector<PatternDistance> out;
+  for (Pattern p : allPatterns()) {
+    PatternDistance d;
+    d.pattern = p;
+    std::vector<double> x;
+    for (std::size_t e = 0; e < experiments.size(); ++e)
+      for (const RunPatterns& r : experiments[e].runs) {
+        bool in_run = false;
+        for (std::size_t k = 0; k < r.results.size() && k < r.distances.size(); ++k) {
+          if (r.results[k] != p) continue;
+          in_run = true;
+          if (x.empty() || r.distances[k] > d.max)
+            std::tie(d.max, d.max_experiment, d.max_run, d.max_rank) = std::tuple(r.distances[k], e, r.run, k + 1);
+          x.push_back(r.distances[k]);
+        }
+        d.runs += in_run ? 1 : 0;
+      }
+    if (x.empty()) continue;
+    d.results = x.size();
+    d.mean = search::stats::mean(x);
+    d.sd = x.size() > 1 ? search::stats::sd(x) : 0.0;
+    out.push_back(d);
+  }
   return out;
 }
 

@@ -14,6 +14,7 @@ namespace ubot {
 struct RunPatterns {
   std::size_t run = 0;
   std::vector<Pattern> results;   // per top result, best first
+  std::vector<double> distances;  // per top result: its objective, the distance in m
   std::vector<MotionFeatures> features;  // per top result, the features its class came from
   std::vector<Pattern> distinct;  // the distinct classes among them but `none`, in vocabulary order
 };
@@ -41,5 +42,15 @@ struct PatternCountTest {
 };
 // Every pair of experiments with at least two complete runs each, in order.
 std::vector<PatternCountTest> patternCountTests(const std::vector<ExperimentPatterns>& experiments);
+
+// Which gaits are the fast ones: the distances of the results of each class,
+// over all runs of the experiments given (classes without results left out).
+struct PatternDistance {
+  Pattern pattern = Pattern::None;
+  std::size_t results = 0, runs = 0;  // runs: those with a result of this class
+  double mean = 0, sd = 0, max = 0;   // sd 0 for a single result
+  std::size_t max_experiment = 0, max_run = 0, max_rank = 0;  // where the longest is; rank from 1
+};
+std::vector<PatternDistance> patternDistances(const std::vector<ExperimentPatterns>& experiments);
 
 }  // namespace ubot

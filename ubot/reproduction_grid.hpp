@@ -1,7 +1,7 @@
 #pragma once
 // The grid file of `ubot reproduce`: the experiments of a study, the module
 // variants they run on, and the paper's claims with the test that decides
-// each (docs/reproduction.md, "The grid file").
+// each (docs/grid-file.md).
 #include <cstddef>
 #include <cstdint>
 #include <string>
