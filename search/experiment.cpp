@@ -24,10 +24,19 @@ namespace {
 
 [[noreturn]] void bad(const std::string& message) { throw InputError(message); }
 
-void removeStaleTemporaries(const std::string& dir) {
+// Temporaries left by a kill: those of the runs evolved here (another rank's
+// may be in the middle of a write) and, on rank 0, the others.
+void removeStaleTemporaries(const std::string& dir, std::size_t runs, const RunShare& share) {
   std::error_code ec;
+  for (std::size_t r = 0; r < runs; ++r)
+    if (share.owns(r)) {
+      const RunFiles f = runFiles(dir, r);
+      for (const std::string* path : {&f.state, &f.generations, &f.results, &f.archive}) fs::remove(*path + ".tmp", ec);
+    }
+  if (share.rank != 0) return;
   for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.path().extension() == ".tmp") fs::remove(entry.path(), ec);
+    if (entry.path().extension() == ".tmp" && !entry.path().filename().string().starts_with("run-"))
+      fs::remove(entry.path(), ec);
 }
 
 }  // namespace
@@ -108,10 +117,18 @@ struct ExperimentRunner::Slot {
   RunFiles files;
 };
 
-ExperimentRunner::ExperimentRunner(ExperimentPlan plan, std::string dir, const ProblemFactory& factory, Mode mode)
-    : plan_(std::move(plan)), dir_(std::move(dir)) {
+ExperimentRunner::ExperimentRunner(ExperimentPlan plan, std::string dir, const ProblemFactory& factory, Mode mode,
+                                   RunShare share)
+    : plan_(std::move(plan)), dir_(std::move(dir)), share_(share) {
+  if (share_.ranks == 0 || share_.rank >= share_.ranks)
+    throw std::invalid_argument("run share: rank " + std::to_string(share_.rank) + " of " +
+                                std::to_string(share_.ranks));
   for (std::size_t r = 0; r < plan_.runs; ++r) {
     auto slot = std::make_unique<Slot>();
+    if (!share_.owns(r)) {  // another rank's: not read, not written
+      slots_.push_back(std::move(slot));
+      continue;
+    }
     slot->problem = factory();
     slot->files = runFiles(dir_, r);
     const Config config = plan_.runConfig(r);
@@ -161,9 +178,9 @@ ExperimentRunner::ExperimentRunner(ExperimentPlan plan, std::string dir, const P
   // restored runs, so they hold exactly their rows and a finished run has its
   // result list. A refused resume leaves every file as it was.
   if (mode == Mode::resume) {
-    removeStaleTemporaries(dir_);
+    removeStaleTemporaries(dir_, plan_.runs, share_);
     for (const auto& slot : slots_)
-      if (fs::exists(slot->files.state)) writeTables(slot->files, *slot->run, plan_.layout);
+      if (slot->run && fs::exists(slot->files.state)) writeTables(slot->files, *slot->run, plan_.layout);
   }
 }
 
@@ -172,7 +189,8 @@ ExperimentRunner::ExperimentRunner(ExperimentRunner&&) noexcept = default;
 
 std::size_t ExperimentRunner::generationsDone() const {
   std::size_t done = 0;
-  for (const auto& s : slots_) done += s->run->generation();
+  for (const auto& s : slots_)
+    if (s->run) done += s->run->generation();
   return done;
 }
 
@@ -180,6 +198,11 @@ std::vector<RunOutcome> ExperimentRunner::outcomes() const {
   std::vector<RunOutcome> out;
   for (const auto& s : slots_) {
     RunOutcome o;
+    if (!s->run) {
+      o.here = false;
+      out.push_back(o);
+      continue;
+    }
     o.generations = s->run->generation();
     o.done = s->run->done();
     if (!s->run->best().empty()) o.best = s->run->best().objective;
@@ -188,12 +211,18 @@ std::vector<RunOutcome> ExperimentRunner::outcomes() const {
   return out;
 }
 
-const SearchRun& ExperimentRunner::run(std::size_t r) const { return *slots_.at(r)->run; }
+bool ExperimentRunner::owns(std::size_t r) const { return slots_.at(r)->run.has_value(); }
 
-bool ExperimentRunner::runDone(std::size_t r) const { return slots_.at(r)->run->done(); }
+const SearchRun& ExperimentRunner::run(std::size_t r) const {
+  if (!owns(r)) throw std::logic_error("run " + std::to_string(r) + " is another rank's");
+  return *slots_.at(r)->run;
+}
+
+bool ExperimentRunner::runDone(std::size_t r) const { return !owns(r) || slots_.at(r)->run->done(); }
 
 void ExperimentRunner::advanceRun(std::size_t r) {
   Slot& slot = *slots_.at(r);
+  if (!slot.run) throw std::logic_error("run " + std::to_string(r) + " is another rank's");
   slot.run->step();
   saveRun(slot.files, *slot.run, plan_.layout);
 }

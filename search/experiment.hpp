@@ -61,23 +61,39 @@ struct RunOutcome {
   std::size_t generations = 0;  // completed
   bool done = false;
   std::optional<double> best;   // best objective so far; none before the first generation
+  bool here = true;             // evolved by this process (RunShare); false: nothing known of it here
+};
+
+// Which runs this process evolves when several processes (MPI ranks) share
+// experiments: run r of an experiment whose runs start at `offset` in the
+// list of all runs (a grid's, in order) is rank (offset + r) mod ranks's.
+// Every run has its own files, so no two ranks write the same file, and a
+// run's bytes do not depend on which rank evolved it.
+struct RunShare {
+  std::size_t rank = 0, ranks = 1;
+  std::size_t offset = 0;
+  bool owns(std::size_t run) const { return (offset + run) % ranks == rank; }
 };
 
 class ExperimentRunner {
  public:
   enum class Mode { start, resume };
-  // Opens every run of the plan in dir, which createExperimentDirectory made
-  // (start) or which holds a matching experiment.json (resume: stale
-  // temporaries removed, saved states restored and their tables rewritten).
-  ExperimentRunner(ExperimentPlan plan, std::string dir, const ProblemFactory& factory, Mode mode);
+  // Opens every run of the plan in dir that `share` gives this process, dir
+  // made by createExperimentDirectory (start) or holding a matching
+  // experiment.json (resume: those runs' stale temporaries removed, saved
+  // states restored and their tables rewritten). The other runs are not
+  // touched: they count as done here.
+  ExperimentRunner(ExperimentPlan plan, std::string dir, const ProblemFactory& factory, Mode mode,
+                   RunShare share = {});
   ~ExperimentRunner();
   ExperimentRunner(ExperimentRunner&&) noexcept;
 
   const ExperimentPlan& plan() const { return plan_; }
   const std::string& dir() const { return dir_; }
-  std::size_t generationsDone() const;  // over all runs
+  std::size_t generationsDone() const;  // over the runs evolved here
   std::vector<RunOutcome> outcomes() const;
-  const SearchRun& run(std::size_t r) const;
+  bool owns(std::size_t r) const;
+  const SearchRun& run(std::size_t r) const;  // a run evolved here
 
   // Evolves every unfinished run to its end, `concurrent` runs at a time on
   // the calling thread's oneTBB arena, each generation saved before the next.
@@ -85,15 +101,16 @@ class ExperimentRunner {
   // exception from a run stops the others and is rethrown.
   void evolve(std::size_t concurrent, const ExperimentHooks& hooks = {});
 
-  // Evaluates run r's next generation and saves it (r not done).
+  // Evaluates run r's next generation and saves it (r evolved here, not done).
   void advanceRun(std::size_t r);
-  bool runDone(std::size_t r) const;
+  bool runDone(std::size_t r) const;  // true for a run not evolved here
 
  private:
   struct Slot;
   ExperimentPlan plan_;
   std::string dir_;
-  std::vector<std::unique_ptr<Slot>> slots_;
+  RunShare share_;
+  std::vector<std::unique_ptr<Slot>> slots_;  // a slot without a run: another rank's
 };
 
 // Several experiments evolved as one pool of runs, so that every thread stays

@@ -9,6 +9,9 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "search/experiment.hpp"
 #include "search/experiment_comparison.hpp"
@@ -165,6 +168,54 @@ TEST(Experiment, APoolOfExperimentsGivesTheBytesOfEachAlone) {
   EXPECT_EQ(static_cast<std::size_t>(per_experiment[0] + per_experiment[1]), left);
   EXPECT_EQ(filesOf(pool_a), filesOf(alone_a));
   EXPECT_EQ(filesOf(pool_b), filesOf(alone_b));
+}
+
+TEST(Experiment, RanksSharingAnExperimentWriteTheBytesOfOneProcess) {
+  const ExperimentPlan p = plan(Algorithm::bsb_pso, 5);
+  const std::string alone = freshDir("one-process"), shared = freshDir("three-ranks");
+  started(p, alone).evolve(1);
+  createExperimentDirectory(shared, p);
+  {
+    // Three ranks at once, each on its own thread, as three processes would;
+    // rank 1 is stopped after 5 generations (a killed rank).
+    std::vector<ExperimentRunner> ranks;
+    for (std::size_t k = 0; k < 3; ++k)
+      ranks.emplace_back(p, shared, sphereFactory(), k == 0 ? ExperimentRunner::Mode::start : ExperimentRunner::Mode::resume,
+                         RunShare{k, 3, 0});
+    EXPECT_TRUE(ranks[0].owns(0) && ranks[0].owns(3) && !ranks[0].owns(1));
+    EXPECT_TRUE(ranks[1].runDone(0));  // another rank's run: nothing to do here
+    EXPECT_THROW(ranks[1].run(0), std::logic_error);
+    EXPECT_FALSE(ranks[1].outcomes()[0].here);
+    std::atomic<int> saved_by_1{0};
+    std::vector<std::thread> threads;
+    for (std::size_t k = 0; k < 3; ++k)
+      threads.emplace_back([&, k] {
+        ExperimentHooks hooks;
+        if (k == 1) {
+          hooks.generation_saved = [&](std::size_t, double) { ++saved_by_1; };
+          hooks.stop_requested = [&] { return saved_by_1 >= 5; };
+        }
+        ranks[k].evolve(k == 1 ? 1 : 2, hooks);  // one at a time: stopped at exactly 5
+      });
+    for (std::thread& t : threads) t.join();
+    EXPECT_EQ(ranks[1].generationsDone(), 5u);
+  }
+  EXPECT_NE(filesOf(shared), filesOf(alone));
+  // The killed rank's runs resume in one process; the others are left as they are.
+  ExperimentRunner(p, shared, sphereFactory(), ExperimentRunner::Mode::resume).evolve(2);
+  EXPECT_EQ(filesOf(shared), filesOf(alone));
+  EXPECT_THROW(ExperimentRunner(p, shared, sphereFactory(), ExperimentRunner::Mode::resume, RunShare{3, 3, 0}),
+               std::invalid_argument);
+}
+
+TEST(Experiment, ARunShareSpreadsAGridsRunsRoundRobin) {
+  // Two experiments of 3 and 2 runs over 2 ranks: runs 0..4 of the grid's list.
+  const RunShare first{1, 2, 0}, second{1, 2, 3};
+  EXPECT_FALSE(first.owns(0));
+  EXPECT_TRUE(first.owns(1));
+  EXPECT_FALSE(first.owns(2));
+  EXPECT_TRUE(second.owns(0));  // the grid's run 3
+  EXPECT_FALSE(second.owns(1));
 }
 
 TEST(Experiment, StoppedAndResumedGivesTheBytesOfAnUninterruptedOne) {
