@@ -26,6 +26,11 @@ if(NOT UBOT_CHECK_URDF)
   message(STATUS "check_urdf NOT found (Debian: liburdfdom-tools): test_export_urdf_check is not built")
   list(FILTER UBOT_TEST_SOURCES EXCLUDE REGEX "/test_export_urdf_check\\.cpp$")
 endif()
+# The MPI test runs mpirun (tools/CMakeLists.txt finds MPI; Debian: libopenmpi-dev, openmpi-bin).
+if(NOT UBOT_HAVE_MPI)
+  message(STATUS "MPI NOT found: test_mpi_cli is not built")
+  list(FILTER UBOT_TEST_SOURCES EXCLUDE REGEX "/test_mpi_cli\\.cpp$")
+endif()
 # The "quick" label: the tests of what reads and writes files (the command
 # line, experiments, faults, the search) that CI also runs under the address
 # and undefined-behaviour sanitizers (tools/test.sh --sanitize ... --quick);
@@ -44,6 +49,9 @@ foreach(src IN LISTS UBOT_TEST_SOURCES)
                                              UBOT_DATA_DIR="${UBOT_DATA_DIR}")
   if(name STREQUAL "test_export_mujoco")
     target_link_libraries(${name} PRIVATE mujoco::mujoco)
+  endif()
+  if(name STREQUAL "test_mpi_cli")
+    target_compile_definitions(${name} PRIVATE UBOT_MPIEXEC="${UBOT_MPIEXEC}")
   endif()
   if(name STREQUAL "test_export_urdf_check")
     target_compile_definitions(${name} PRIVATE UBOT_CHECK_URDF="${UBOT_CHECK_URDF}")

@@ -62,6 +62,22 @@ inline std::map<std::string, std::string> filesOf(const std::string& dir) {
   return files;
 }
 
+// Every file under dir by relative path, with dir's own name (which
+// experiment.json and the verdicts record) replaced by DIR, so that two
+// studies in different places can be compared.
+inline std::map<std::string, std::string> treeOf(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  const std::string name = dir.string();
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    std::string text = readFile(e.path());
+    for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at))
+      text.replace(at, name.size(), "DIR");
+    files[std::filesystem::relative(e.path(), dir).string()] = text;
+  }
+  return files;
+}
+
 // Data lines of a CSV file (0 if it does not exist yet).
 inline int csvRows(const std::string& path) {
   std::ifstream in(path);

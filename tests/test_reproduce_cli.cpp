@@ -20,21 +20,6 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-// Every file under dir by relative path, the grid copy and verdicts
-// included, with dir's own name (which experiment.json and the verdicts
-// record) replaced by DIR, so that two studies can be compared.
-std::map<std::string, std::string> tree(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  const std::string name = dir.string();
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    std::string text = cli::readFile(e.path());
-    for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at))
-      text.replace(at, name.size(), "DIR");
-    files[fs::relative(e.path(), dir).string()] = text;
-  }
-  return files;
-}
 
 const char* kClaims = R"(
   {"id": "b1-better", "source": "s", "statement": "t", "paper": "p", "test": "better", "a": "b1", "b": "ob", "alpha": 0.05, "baseline": "rs"},
@@ -157,12 +142,12 @@ TEST(ReproduceCli, StoppedByCtrlCAndRunAgainGivesTheFilesOfAnUninterruptedStudy)
   ASSERT_TRUE(first.code == 130 || first.code == 0) << first.out;
   const cli::Result again = cli::run("reproduce " + grid + " --out " + cut.string() + " --threads 1");
   ASSERT_EQ(again.code, 0) << again.out;
-  EXPECT_EQ(tree(cut), tree(whole));
+  EXPECT_EQ(cli::treeOf(cut), cli::treeOf(whole));
   // Once more: every experiment is complete and nothing changes.
   const cli::Result third = cli::run("reproduce " + grid + " --out " + cut.string());
   ASSERT_EQ(third.code, 0) << third.out;
   EXPECT_TRUE(cli::contains(third.out, "3 experiments (3 complete")) << third.out;
-  EXPECT_EQ(tree(cut), tree(whole));
+  EXPECT_EQ(cli::treeOf(cut), cli::treeOf(whole));
 }
 
 TEST(ReproduceCli, AnotherScaleOnAStartedStudyIsRefusedNamingTheOption) {
@@ -170,12 +155,12 @@ TEST(ReproduceCli, AnotherScaleOnAStartedStudyIsRefusedNamingTheOption) {
   const std::string grid = gridFile(base, 2);
   const fs::path out = base / "study";
   ASSERT_EQ(cli::run("reproduce " + grid + " --out " + out.string()).code, 0);
-  const auto before = tree(out);
+  const auto before = cli::treeOf(out);
   const cli::Result r = cli::run("reproduce " + grid + " --out " + out.string() + " --runs 4");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_TRUE(cli::contains(r.out, "experiment 'ob'")) << r.out;
   EXPECT_TRUE(cli::contains(r.out, "--runs 4 conflicts")) << r.out;
-  EXPECT_EQ(tree(out), before);
+  EXPECT_EQ(cli::treeOf(out), before);
 }
 
 TEST(ReproduceCli, ABadGridIsRefusedBeforeAnythingIsWritten) {

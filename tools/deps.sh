@@ -10,6 +10,8 @@ packages=(
   libbullet-dev libmujoco-dev
   librsvg2-bin liburdfdom-tools clang dpkg-dev
   libjs-three libjs-chart.js chromium-headless-shell libpng-dev
+  pybind11-dev python3-numpy python3-pytest python3-cmaes
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

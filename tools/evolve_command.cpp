@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <memory>
 
 #include "commands.hpp"
 #include "search/file_io.hpp"
@@ -92,23 +93,48 @@ void printSummary(const ubot::Evolution& evolution) {
 
 }  // namespace
 
-int runEvolve(EvolveArguments& a) {
+namespace {
+
+// This rank's part of the experiment: rank 0 opens (and may start) it first,
+// the others resume it after, each with its share of the runs.
+std::unique_ptr<ubot::Evolution> openShare(const ubot::EvolveOptions& options, const MpiRanks& ranks) {
+  std::unique_ptr<ubot::Evolution> mine;
+  if (ranks.rank() == 0) mine = std::make_unique<ubot::Evolution>(options, ranks.share());
+  ranks.barrier();
+  if (ranks.rank() != 0) {
+    ubot::EvolveOptions o = options;
+    if (o.resume.empty()) o.resume = o.out;  // rank 0 has started it
+    mine = std::make_unique<ubot::Evolution>(o, ranks.share());
+  }
+  return mine;
+}
+
+}  // namespace
+
+int runEvolve(EvolveArguments& a, const MpiRanks& ranks) {
   a.options.given = givenOptionNames(a.command);
-  ubot::Evolution evolution(a.options);
+  const std::unique_ptr<ubot::Evolution> opened = openShare(a.options, ranks);
+  ubot::Evolution& evolution = *opened;
+  const bool speaks = ranks.rank() == 0;  // the other ranks print nothing but errors
   const ubot::Experiment& e = evolution.experiment();
-  std::cerr << "evolve: " << e.options.algorithm << " on " << e.oracle->robot().name << " (" << e.options.controller
-            << " controller), behaviour " << e.behaviour << ", " << e.plan.runs << " runs x "
-            << e.plan.totalGenerations() << " generations x " << e.options.particles << " particles, "
-            << e.options.seconds << " s episodes; " << evolution.threads() << " threads, "
-            << evolution.concurrentRuns() << " run(s) at a time -> " << evolution.dir() << "\n";
+  if (speaks) {
+    std::cerr << "evolve: " << e.options.algorithm << " on " << e.oracle->robot().name << " (" << e.options.controller
+              << " controller), behaviour " << e.behaviour << ", " << e.plan.runs << " runs x "
+              << e.plan.totalGenerations() << " generations x " << e.options.particles << " particles, "
+              << e.options.seconds << " s episodes; " << evolution.threads() << " threads, "
+              << evolution.concurrentRuns() << " run(s) at a time";
+    if (ranks.shared()) std::cerr << " on each of " << ranks.ranks() << " ranks (the progress: rank 0's runs)";
+    std::cerr << " -> " << evolution.dir() << "\n";
+  }
   const std::size_t done = evolution.generationsDone();
-  if (done > 0) std::cerr << "evolve: resuming with " << done << " generations already saved\n";
+  if (done > 0 && speaks) std::cerr << "evolve: resuming with " << done << " generations already saved\n";
 
   std::vector<double> best;
   for (const search::RunOutcome& r : evolution.outcomes())
     best.push_back(r.best.value_or(-std::numeric_limits<double>::infinity()));
   InterruptGuard guard;
   Progress progress(evolution.totalGenerations(), done, best);
+  if (!speaks) progress.silence();
   search::ExperimentHooks hooks;
   hooks.generation_saved = [&](std::size_t run, double objective) { progress.generationDone(run, objective); };
   hooks.stop_requested = [] { return InterruptGuard::requested(); };
@@ -125,15 +151,25 @@ int runEvolve(EvolveArguments& a) {
     throw;
   }
   progress.finish();
+  ranks.barrier();  // every rank's runs saved
+  if (!speaks) return InterruptGuard::requested() ? 128 + InterruptGuard::signal() : 0;
+  // The summary of every run, read back from the files all ranks wrote.
+  std::unique_ptr<ubot::Evolution> all;
+  if (ranks.shared()) {
+    ubot::EvolveOptions o = a.options;
+    o.resume = evolution.dir();
+    all = std::make_unique<ubot::Evolution>(o);
+  }
+  const ubot::Evolution& whole = all ? *all : evolution;
   if (InterruptGuard::requested()) {
     const int sig = InterruptGuard::signal();
     std::cerr << "evolve: stopped by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
-              << " with every run's last generation saved; continue with: ubot evolve --resume " << evolution.dir()
+              << " with every run's last generation saved; continue with: ubot evolve --resume " << whole.dir()
               << "\n";
-    printSummary(evolution);
+    printSummary(whole);
     return 128 + sig;
   }
-  printSummary(evolution);
+  printSummary(whole);
   return 0;
 }
 

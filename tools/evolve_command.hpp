@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "ubot/evolve_experiment.hpp"
+#include "mpi_ranks.hpp"
 
 namespace tools {
 
@@ -15,6 +16,9 @@ struct EvolveArguments {
 void addEvolveCommand(CLI::App& app, EvolveArguments& a);
 // 0 when every run finished, 130 after SIGINT (143 after SIGTERM), with the
 // current generation of every run saved.
-int runEvolve(EvolveArguments& a);
+// Under MPI (ranks.shared()) each rank evolves its share of the runs; rank 0
+// alone starts the experiment, prints the progress of its own runs and, once
+// every rank is done, the summary of all.
+int runEvolve(EvolveArguments& a, const MpiRanks& ranks);
 
 }  // namespace tools

@@ -1,12 +1,14 @@
 // ubot: evolve, simulate and validate UBot locomotion.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 
 #include "bench_command.hpp"
 #include "classify_command.hpp"
 #include "commands.hpp"
 #include "crosscheck_command.hpp"
 #include "evolve_command.hpp"
+#include "mpi_ranks.hpp"
 #include "patterns_command.hpp"
 #include "report_command.hpp"
 #include "reproduce_command.hpp"
@@ -15,6 +17,13 @@
 #include "ubot/module_description.hpp"
 
 int main(int argc, char** argv) {
+  std::unique_ptr<tools::MpiRanks> ranks;
+  try {
+    ranks = std::make_unique<tools::MpiRanks>(&argc, &argv);
+  } catch (const ubot::InputError& e) {
+    std::cerr << "ubot: error: " << e.what() << "\n";
+    return 2;
+  }
   CLI::App app{"ubot: simulate and evolve locomotion of UBot modular robots.\n"
                "Run 'ubot COMMAND --help' for a command's options."};
   app.name("ubot");
@@ -67,27 +76,29 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (ranks->shared() && !app.got_subcommand("evolve") && !app.got_subcommand("reproduce"))
+      throw ubot::InputError("only evolve and reproduce run on several MPI ranks; run this command without mpirun");
     if (app.got_subcommand("sim")) return tools::runSim(sim);
     if (app.got_subcommand("draw")) return tools::runDraw(draw);
     if (app.got_subcommand("export")) return tools::runExport(exporting);
     if (app.got_subcommand("crosscheck")) return tools::runCrosscheck(crosscheck);
-    if (app.got_subcommand("evolve")) return tools::runEvolve(evolve);
+    if (app.got_subcommand("evolve")) return tools::runEvolve(evolve, *ranks);
     if (app.got_subcommand("stats")) return tools::runStats(stats);
     if (app.got_subcommand("classify")) return tools::runClassify(classify);
     if (app.got_subcommand("patterns")) return tools::runPatterns(patterns);
     if (app.got_subcommand("report")) return tools::runReport(report);
     if (app.got_subcommand("view")) return tools::runView(view);
-    if (app.got_subcommand("reproduce")) return tools::runReproduce(reproduce);
+    if (app.got_subcommand("reproduce")) return tools::runReproduce(reproduce, *ranks);
     if (app.got_subcommand("bench")) return tools::runBench(bench);
   } catch (const ubot::InputError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";
-    return 2;
+    return ranks->fail(2);
   } catch (const ubot::search::WriteError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";
-    return 1;
+    return ranks->fail(1);
   } catch (const std::exception& e) {
     std::cerr << "ubot: internal error: " << e.what() << "\n";
-    return 1;
+    return ranks->fail(1);
   }
   return 0;
 }

@@ -89,6 +89,7 @@ void Progress::generationDone(std::size_t run, double best_objective) {
   ++done_;
   best_[run] = best_objective;
   if (!weight_.empty()) weight_done_ += weight_[run];
+  if (silent_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since = seconds(now - last_print_);
   if (terminal_) {
@@ -103,6 +104,7 @@ void Progress::generationDone(std::size_t run, double best_objective) {
 
 void Progress::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (silent_) return;
   if (terminal_)
     std::cerr << "\r\033[K" << line(true) << "\n";
   else

@@ -23,12 +23,14 @@ class Progress {
   // What a generation of each run costs (e.g. robot-steps), for the ETA and
   // the bar when runs differ; `left`: the cost still to do. Unset: all equal.
   void weigh(std::vector<double> per_run, double left);
+  void silence() { silent_ = true; }  // counts on, prints nothing (an MPI rank other than 0)
 
  private:
   std::string line(bool bar) const;
 
   std::mutex mutex_;
   const bool terminal_;
+  bool silent_ = false;
   const std::size_t total_;
   const std::size_t done_at_start_;
   std::size_t done_;

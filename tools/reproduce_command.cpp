@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 
 #include "interrupt.hpp"
@@ -40,14 +41,27 @@ void addReproduceCommand(CLI::App& app, ReproduceArguments& a) {
               "Evolve nothing: decide the claims on the complete runs already in DIR");
 }
 
-int runReproduce(const ReproduceArguments& a) {
-  ubot::Reproduction study(a.options);
+int runReproduce(const ReproduceArguments& a, const MpiRanks& ranks) {
+  // Rank 0 opens the grid first (and starts what is not begun), the others
+  // after it, each with its share of the grid's runs.
+  ubot::ReproduceOptions options = a.options;
+  options.share = ranks.share();
+  std::unique_ptr<ubot::Reproduction> opened;
+  if (ranks.rank() == 0) opened = std::make_unique<ubot::Reproduction>(options);
+  ranks.barrier();
+  if (ranks.rank() != 0) opened = std::make_unique<ubot::Reproduction>(options);
+  ubot::Reproduction& study = *opened;
+  const bool speaks = ranks.rank() == 0;  // the other ranks print nothing but errors
   const std::size_t n = study.experimentCount();
   std::size_t started = 0, done = study.experimentsDone();
   for (std::size_t i = 0; i < n; ++i) started += study.experiment(i).generationsDone() == 0 ? 1 : 0;
-  std::cerr << "reproduce: " << n << " experiments (" << done << " complete, " << n - done - started
-            << " part-way, " << started << " not begun), " << study.totalGenerations() << " run-generations; "
-            << study.threads() << " threads -> " << study.dir() << "\n";
+  if (speaks) {
+    std::cerr << "reproduce: " << n << " experiments (" << done << " complete, " << n - done - started
+              << " part-way, " << started << " not begun), " << study.totalGenerations() << " run-generations; "
+              << study.threads() << " threads";
+    if (ranks.shared()) std::cerr << " on each of " << ranks.ranks() << " ranks (counts and progress: rank 0's runs)";
+    std::cerr << " -> " << study.dir() << "\n";
+  }
 
   if (!a.verdicts_only && done < n) {
     std::vector<std::size_t> offset;  // of each experiment's runs in one list
@@ -59,6 +73,7 @@ int runReproduce(const ReproduceArguments& a) {
     }
     InterruptGuard guard;
     Progress progress(study.totalGenerations(), study.generationsDone(), best, "reproduce");
+    if (!speaks) progress.silence();
     progress.note(std::to_string(done) + "/" + std::to_string(n) + " experiments complete");
     std::vector<std::size_t> left(n);
     std::vector<double> cost;  // robot-steps of a generation, per run
@@ -85,17 +100,22 @@ int runReproduce(const ReproduceArguments& a) {
       study.evolve(hooks);
     } catch (...) {
       progress.finish();
-      std::cerr << "reproduce: stopped; every run keeps its last complete generation. Continue with the same command.\n";
+      if (speaks)
+        std::cerr << "reproduce: stopped; every run keeps its last complete generation. Continue with the same "
+                     "command.\n";
       throw;
     }
     progress.finish();
-    if (InterruptGuard::requested()) {
-      const int sig = InterruptGuard::signal();
+  }
+  ranks.barrier();  // every rank's runs saved, whether it had any left or not
+  if (InterruptGuard::requested()) {
+    const int sig = InterruptGuard::signal();
+    if (speaks)
       std::cerr << "reproduce: stopped by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
                 << " with every run's last generation saved; run the same command again to continue\n";
-      return 128 + sig;
-    }
+    return 128 + sig;
   }
+  if (!speaks) return 0;  // rank 0 decides, from the files every rank wrote
   std::cerr << "reproduce: deciding the claims (re-simulating the gaits the pattern claims need)\n";
   const ubot::VerdictReport report = ubot::decideClaims(study.grid(), study.dir());
   ubot::writeVerdicts(report);

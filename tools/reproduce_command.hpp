@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "ubot/reproduction.hpp"
+#include "mpi_ranks.hpp"
 
 namespace tools {
 
@@ -15,6 +16,8 @@ struct ReproduceArguments {
 void addReproduceCommand(CLI::App& app, ReproduceArguments& a);
 // 0 when every experiment is complete and the verdicts written; 130 or 143
 // after SIGINT or SIGTERM, every run's last generation saved.
-int runReproduce(const ReproduceArguments& a);
+// Under MPI each rank evolves its share of the grid's runs; rank 0 alone
+// prints, and decides the claims once every rank is done.
+int runReproduce(const ReproduceArguments& a, const MpiRanks& ranks);
 
 }  // namespace tools

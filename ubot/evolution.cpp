@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <thread>
 
 #include "ubot/oracle_problem.hpp"
@@ -28,9 +29,10 @@ void checkParallelism(const EvolveOptions& o) {
 
 }  // namespace
 
-Evolution::Evolution(const EvolveOptions& options) {
+Evolution::Evolution(const EvolveOptions& options, search::RunShare share) {
   checkParallelism(options);
   resuming_ = !options.resume.empty();
+  if (!resuming_ && share.rank != 0) throw std::logic_error("only rank 0 starts an experiment");
   experiment_ = resuming_ ? experimentToResume(options) : experimentToStart(options);
   threads_ = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // As many runs at once as threads by default: each run's batch then keeps
@@ -44,12 +46,16 @@ Evolution::Evolution(const EvolveOptions& options) {
   runner_ = std::make_unique<search::ExperimentRunner>(
       experiment_.plan, resuming_ ? options.resume : options.out,
       [&oracle, behaviour] { return std::make_unique<OracleProblem>(oracle, behaviour); },
-      resuming_ ? search::ExperimentRunner::Mode::resume : search::ExperimentRunner::Mode::start);
+      resuming_ ? search::ExperimentRunner::Mode::resume : search::ExperimentRunner::Mode::start, share);
 }
 
 Evolution::~Evolution() = default;
 
-std::size_t Evolution::totalGenerations() const { return experiment_.plan.runs * experiment_.plan.totalGenerations(); }
+std::size_t Evolution::totalGenerations() const {
+  std::size_t here = 0;
+  for (std::size_t r = 0; r < experiment_.plan.runs; ++r) here += runner_->owns(r) ? 1 : 0;
+  return here * experiment_.plan.totalGenerations();
+}
 
 void Evolution::evolve(const search::ExperimentHooks& hooks) {
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads_));

@@ -17,8 +17,10 @@ class Evolution {
  public:
   // Resolves the options and opens the experiment: a new one in options.out
   // (experiment.json written) or the one in options.resume (checked against
-  // the options given again). InputError for bad options or files.
-  explicit Evolution(const EvolveOptions& options);
+  // the options given again). InputError for bad options or files. With a
+  // share, only this rank's runs are opened and evolved (search::RunShare);
+  // rank 0 alone may start an experiment, the others resume it afterwards.
+  explicit Evolution(const EvolveOptions& options, search::RunShare share = {});
   ~Evolution();
 
   const Experiment& experiment() const { return experiment_; }
@@ -26,7 +28,7 @@ class Evolution {
   bool resuming() const { return resuming_; }
   int threads() const { return threads_; }                 // oneTBB threads used by evolve()
   std::size_t concurrentRuns() const { return concurrent_; }
-  std::size_t totalGenerations() const;                    // of all runs
+  std::size_t totalGenerations() const;                    // of the runs evolved here
   std::size_t generationsDone() const { return runner_->generationsDone(); }
   std::vector<search::RunOutcome> outcomes() const { return runner_->outcomes(); }
   const search::ExperimentRunner& runner() const { return *runner_; }

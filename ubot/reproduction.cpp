@@ -29,9 +29,13 @@ Reproduction::Reproduction(const ReproduceOptions& options) {
   std::error_code ec;
   fs::create_directories(fs::path(dir_) / "modules", ec);
   if (ec) throw search::WriteError(dir_ + "/modules: cannot create: " + ec.message());
-  search::writeFileIfChanged(dir_ + "/grid.json", search::readWholeFile(grid_.file, "grid"));
-  for (const ModuleVariant& v : grid_.modules)
-    search::writeFileIfChanged(moduleVariantPath(dir_, v.name), moduleVariantText(v, grid_.file));
+  if (options.share.rank == 0) {  // the other ranks open what rank 0 wrote
+    search::writeFileIfChanged(dir_ + "/grid.json", search::readWholeFile(grid_.file, "grid"));
+    for (const ModuleVariant& v : grid_.modules)
+      search::writeFileIfChanged(moduleVariantPath(dir_, v.name), moduleVariantText(v, grid_.file));
+  }
+  search::RunShare share = options.share;  // runs spread over the ranks in the grid's order
+  share.offset = 0;
 
   for (const GridExperiment& e : grid_.experiments) {
     EvolveOptions o = e.options;
@@ -47,7 +51,8 @@ Reproduction::Reproduction(const ReproduceOptions& options) {
       o.out = folder;
     }
     try {
-      evolutions_.push_back(std::make_unique<Evolution>(o));
+      evolutions_.push_back(std::make_unique<Evolution>(o, share));
+      share.offset += evolutions_.back()->experiment().plan.runs;
     } catch (const InputError& err) {
       throw InputError("experiment '" + e.name + "' (" + folder + "): " + err.what());
     }

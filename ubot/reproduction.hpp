@@ -20,6 +20,10 @@ struct ReproduceOptions {
   GridScale scale;   // runs, generations, particles replacing the grid's (> 0)
   int threads = 0;   // 0: every core
   std::vector<std::string> only;  // run only these experiments (shell patterns); empty: all
+  // The runs of this rank when several share the grid (offset ignored: the
+  // grid's runs are counted in its order); rank 0 opens first and starts what
+  // is not begun, the others after it.
+  search::RunShare share;
 };
 
 class Reproduction {
@@ -37,9 +41,9 @@ class Reproduction {
   std::size_t experimentCount() const { return evolutions_.size(); }
   const Evolution& experiment(std::size_t i) const { return *evolutions_.at(i); }
   std::string experimentDir(std::size_t i) const;
-  std::size_t totalGenerations() const;  // of every run of every experiment
+  std::size_t totalGenerations() const;  // of every run of every experiment evolved here
   std::size_t generationsDone() const;
-  std::size_t experimentsDone() const;   // with every run complete
+  std::size_t experimentsDone() const;   // with every run evolved here complete
 
   // Evolves every unfinished run of every experiment, threads() at a time;
   // returns when all are done or hooks.stop_requested said so (every run's
