@@ -84,6 +84,30 @@ else()
                  "and test_export_mujoco are not built")
 endif()
 
+# Optional: the Python module `ubot` (python/, docs/python.md), from Debian's
+# pybind11-dev and python3-numpy. Debian's interpreter comes first, since its
+# packages are the ones installed; -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(UBOT_SANITIZE OR UBOT_FUZZ)
+  # A sanitized shared object cannot be loaded by an unsanitized interpreter.
+  set(UBOT_HAVE_PYTHON OFF)
+  message(STATUS "Sanitized or fuzzing build: the Python module is not built")
+elseif(Python3_FOUND AND pybind11_FOUND)
+  set(UBOT_HAVE_PYTHON ON)
+  message(STATUS "Python ${Python3_VERSION}, NumPy ${Python3_NumPy_VERSION} and pybind11 ${pybind11_VERSION} found: "
+                 "building the Python module (build/python)")
+else()
+  set(UBOT_HAVE_PYTHON OFF)
+  message(STATUS "Python 3 with NumPy or pybind11 NOT found (Debian: python3-numpy, pybind11-dev): "
+                 "the Python module is not built")
+endif()
+
 # Where the binaries look for the module description and the catalogue by
 # default; the UBOT_DATA_DIR environment variable overrides it at run time.
 set(UBOT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/ubot/data")
@@ -96,3 +120,6 @@ add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
+if(UBOT_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()

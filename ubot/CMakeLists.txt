@@ -15,6 +15,7 @@ add_library(ubot_robots
   behaviour.cpp
   episode.cpp
   fitness_oracle.cpp
+  named_oracle.cpp
   oracle_problem.cpp
   evolve_experiment.cpp
   evolution.cpp

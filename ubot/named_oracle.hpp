@@ -1,0 +1,23 @@
+#pragma once
+// A fitness oracle from names, as a person gives them: a robot by catalogue
+// name or configuration file, a controller and a module file by name, and an
+// episode length. The Python module builds its oracles this way.
+#include <optional>
+#include <string>
+
+#include "fitness_oracle.hpp"
+
+namespace ubot {
+
+struct OracleChoice {
+  std::string robot = "worm-8";       // catalogue name, worm-N or a configuration file (catalogue.hpp)
+  std::string controller;             // "": the robot's own
+  std::string module_file;            // "": defaultModuleFile()
+  std::optional<double> seconds;      // episode length in s; none: the module file's
+};
+
+// InputError naming the choice (robot, controller, module file, seconds) and
+// what is allowed; seconds must be in (0, kMaxEpisodeSeconds].
+FitnessOracle makeOracle(const OracleChoice& choice);
+
+}  // namespace ubot
