@@ -89,11 +89,9 @@ void bindGaits(py::module_& m, py::class_<ubot::FitnessOracle>& oracle) {
             const GeneRows rows = geneRows(genes, o);
             if (rows.count != 1)
               throw py::value_error("trajectory: one row of genes, got " + std::to_string(rows.count));
-            ubot::Trajectory tr;
-            {
-              py::gil_scoped_release release;
-              tr = ubot::sampleTrajectory(o.robot(), o.controller(), rows.values.data(), o.settings());
-            }
+            const ubot::Trajectory tr = withoutGil(std::nullopt, [&] {
+              return ubot::sampleTrajectory(o.robot(), o.controller(), rows.values.data(), o.settings());
+            });
             return toArrays(tr, o.robot().model);
           },
           py::arg("genes"), kTrajectoryDoc)
@@ -101,12 +99,8 @@ void bindGaits(py::module_& m, py::class_<ubot::FitnessOracle>& oracle) {
           "classify",
           [](const ubot::FitnessOracle& o, const GeneArray& genes, std::optional<int> threads) {
             const GeneRows rows = geneRows(genes, o);
-            checkThreads(threads);
-            std::vector<ubot::GaitPattern> gaits;
-            {
-              py::gil_scoped_release release;
-              gaits = withThreads(threads, [&] { return ubot::classifyGaits(o, rows.values, rows.count); });
-            }
+            const std::vector<ubot::GaitPattern> gaits =
+                withoutGil(threads, [&] { return ubot::classifyGaits(o, rows.values, rows.count); });
             std::vector<std::string> names;
             for (const ubot::GaitPattern& g : gaits) names.push_back(ubot::patternName(g.pattern));
             return names;

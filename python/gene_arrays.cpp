@@ -50,8 +50,4 @@ py::array_t<double> matrixArray(const std::vector<std::vector<double>>& rows) {
   return a;
 }
 
-void checkThreads(const std::optional<int>& threads) {
-  if (threads && *threads < 1) throw py::value_error("threads " + std::to_string(*threads) + ": allowed >= 1, or None");
-}
-
 }  // namespace ubot_python

@@ -4,7 +4,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
-#include <optional>
 #include <vector>
 
 #include "ubot/fitness_oracle.hpp"
@@ -30,8 +29,5 @@ py::array_t<double> newArray(const std::vector<py::ssize_t>& shape);
 py::array_t<double> vectorArray(const std::vector<double>& values);
 // Rows of one length as (rows, length); (0, 0) when there are none.
 py::array_t<double> matrixArray(const std::vector<std::vector<double>>& rows);
-
-// ValueError unless none (oneTBB's default) or at least 1.
-void checkThreads(const std::optional<int>& threads);
 
 }  // namespace ubot_python

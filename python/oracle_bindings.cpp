@@ -126,12 +126,8 @@ py::class_<ubot::FitnessOracle> bindOracle(py::module_& m) {
           "evaluate",
           [](const ubot::FitnessOracle& o, const GeneArray& genes, std::optional<int> threads) {
             const GeneRows rows = geneRows(genes, o);
-            checkThreads(threads);
-            std::vector<ubot::BehaviourRecord> records;
-            {
-              py::gil_scoped_release release;
-              records = withThreads(threads, [&] { return o.evaluate(rows.values, rows.count); });
-            }
+            const std::vector<ubot::BehaviourRecord> records =
+                withoutGil(threads, [&] { return o.evaluate(rows.values, rows.count); });
             return toArrays(records, o.samples());
           },
           py::arg("genes"), py::arg("threads") = py::none(), kEvaluateDoc)

@@ -221,8 +221,8 @@ const SearchRun& ExperimentRunner::run(std::size_t r) const {
 bool ExperimentRunner::runDone(std::size_t r) const { return !owns(r) || slots_.at(r)->run->done(); }
 
 void ExperimentRunner::advanceRun(std::size_t r) {
+  if (!owns(r)) throw std::logic_error("run " + std::to_string(r) + " is another rank's");
   Slot& slot = *slots_.at(r);
-  if (!slot.run) throw std::logic_error("run " + std::to_string(r) + " is another rank's");
   slot.run->step();
   saveRun(slot.files, *slot.run, plan_.layout);
 }

@@ -62,6 +62,13 @@ inline std::map<std::string, std::string> filesOf(const std::string& dir) {
   return files;
 }
 
+// An empty place for a test's files: the temporary directory's `name`, removed first.
+inline std::filesystem::path freshTempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
 // Every file under dir by relative path, with dir's own name (which
 // experiment.json and the verdicts record) replaced by DIR, so that two
 // studies in different places can be compared.

@@ -14,11 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ubot-mpi-" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return cli::freshTempDir("ubot-mpi-" + name); }
 
 cli::Result mpirun(int ranks, const std::string& args) {
   return cli::runCommand(std::string(UBOT_MPIEXEC) + " --allow-run-as-root --oversubscribe -n " +

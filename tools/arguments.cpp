@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 #include "ubot/module_description.hpp"
 
@@ -25,22 +24,8 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   return out;
 }
 
-namespace {
-
-std::string shortNumber(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
-  return text;
-}
-
-}  // namespace
-
 double episodeSeconds(const std::optional<double>& given, double module_default) {
-  const double seconds = given.value_or(module_default);
-  if (!(seconds > 0 && seconds <= ubot::kMaxEpisodeSeconds))
-    throw ubot::InputError("--seconds " + (given ? shortNumber(*given) : shortNumber(seconds) + " (the module file's)") +
-                           ": allowed 0 < seconds <= " + shortNumber(ubot::kMaxEpisodeSeconds));
-  return seconds;
+  return ubot::checkedEpisodeSeconds(given, module_default, "--seconds");
 }
 
 }  // namespace tools

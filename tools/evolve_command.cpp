@@ -91,10 +91,6 @@ void printSummary(const ubot::Evolution& evolution) {
   std::cout << "\nwrote " << evolution.dir() << "\n";
 }
 
-}  // namespace
-
-namespace {
-
 // This rank's part of the experiment: rank 0 opens (and may start) it first,
 // the others resume it after, each with its share of the runs.
 std::unique_ptr<ubot::Evolution> openShare(const ubot::EvolveOptions& options, const MpiRanks& ranks) {

@@ -1,6 +1,7 @@
 #include "module_description.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -140,6 +141,19 @@ ModuleDescription parseModuleDescription(const std::string& text, const std::str
   o.limit_damping = eng.at("limit_damping").nonNegative();
   o.max_speed = eng.at("max_speed").positive();
   return d;
+}
+
+double checkedEpisodeSeconds(const std::optional<double>& given, double module_default, const std::string& name) {
+  const auto text = [](double x) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%g", x);
+    return std::string(t);
+  };
+  const double seconds = given.value_or(module_default);
+  if (!(seconds > 0 && seconds <= kMaxEpisodeSeconds))
+    throw InputError(name + " " + (given ? text(*given) : text(seconds) + " (the module file's)") +
+                     ": allowed 0 < seconds <= " + text(kMaxEpisodeSeconds));
+  return seconds;
 }
 
 }  // namespace ubot

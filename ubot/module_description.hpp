@@ -2,6 +2,7 @@
 // The UBot module, servo, world and engine settings, read from the module
 // description file (ubot/data/ubot-module.json; format in docs/module-file.md).
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -50,6 +51,10 @@ struct ModuleDescription {
 // engine is tested stable up to dt = 0.01 s.
 inline constexpr double kMaxTimeStep = 0.01;         // s
 inline constexpr double kMaxEpisodeSeconds = 3600;  // s
+
+// The episode length asked for (none: the module file's), checked to be in
+// (0, kMaxEpisodeSeconds]; the InputError names it as `name` ("--seconds").
+double checkedEpisodeSeconds(const std::optional<double>& given, double module_default, const std::string& name);
 
 // Reads and checks the file; throws InputError.
 ModuleDescription loadModuleDescription(const std::string& path);
