@@ -22,6 +22,7 @@ void BM_Step(benchmark::State& st) {
   const std::vector<double> genes = bench::wormGenes(r, batch);
   engine::BatchState s = bench::warmBatch(r, genes, batch, bench::kWarmSeconds);
   const double contacts0 = contactSum(s);
+  const engine::BlockWorkspace::PassCounts p0 = engine::passCounts(s);
   for (auto _ : st) {
     bench::setTargets(r, genes, s);
     engine::step(r.model, s);
@@ -29,6 +30,14 @@ void BM_Step(benchmark::State& st) {
   const double robot_steps = static_cast<double>(st.iterations()) * batch;
   st.counters["robot_steps/s"] = benchmark::Counter(robot_steps, benchmark::Counter::kIsRate);
   st.counters["contacts"] = (contactSum(s) - contacts0) / robot_steps;  // per robot-step
+  // Per block-step: articulated-body passes, and the corrective ones by reason.
+  const engine::BlockWorkspace::PassCounts p1 = engine::passCounts(s);
+  const double block_steps = static_cast<double>(p1.steps - p0.steps);
+  st.counters["passes"] = (p1.passes - p0.passes) / block_steps;
+  st.counters["slips"] = (p1.slips - p0.slips) / block_steps;
+  st.counters["limits"] = (p1.limits - p0.limits) / block_steps;
+  st.counters["pushes"] = (p1.pushes - p0.pushes) / block_steps;
+  st.counters["lanes_needing"] = (p1.lanes_needing - p0.lanes_needing) / block_steps;
 }
 BENCHMARK(BM_Step)
     ->ArgsProduct({{4, 8, 16}, {1, 8, 20, 64, 256}, {1}})

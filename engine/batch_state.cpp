@@ -69,4 +69,18 @@ void BatchState::set(const Model& m, int l, const RobotState& s) {
   contact_points[l] = 0.0;
 }
 
+BlockWorkspace::PassCounts passCounts(const BatchState& s) {
+  BlockWorkspace::PassCounts sum;
+  for (const BlockWorkspace& w : s.scratch) {
+    const BlockWorkspace::PassCounts& c = w.pass_counts;
+    sum.steps += c.steps;
+    sum.passes += c.passes;
+    sum.slips += c.slips;
+    sum.limits += c.limits;
+    sum.pushes += c.pushes;
+    sum.lanes_needing += c.lanes_needing;
+  }
+  return sum;
+}
+
 }  // namespace engine

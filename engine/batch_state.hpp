@@ -82,4 +82,7 @@ struct BatchState {
   void set(const Model& m, int lane, const RobotState& s);
 };
 
+// The pass counts of every block of s, summed.
+BlockWorkspace::PassCounts passCounts(const BatchState& s);
+
 }  // namespace engine

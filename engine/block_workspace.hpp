@@ -57,6 +57,13 @@ struct BlockWorkspace : TreeData<lanes::Lanes> {
   // Per lane: its box-box contacts, and how many points they had.
   std::vector<SelfContacts> self_contacts;
   int contacts[lanes::kLaneWidth] = {};
+  // Running counts of the block's steps and of its articulated-body passes,
+  // with why each corrective pass ran (a pass can have several reasons) and
+  // how many of the block's lanes needed it: what lockstep costs, for the
+  // benchmarks.
+  struct PassCounts {
+    long steps = 0, passes = 0, slips = 0, limits = 0, pushes = 0, lanes_needing = 0;
+  } pass_counts;
 };
 
 }  // namespace engine

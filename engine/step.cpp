@@ -131,6 +131,9 @@ void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
   if (m.options.ground) blockGroundContacts(m, w, ground_points);
   sumForces(m, w, f_other);
   articulatedBodyForward(m, w);
+  BlockWorkspace::PassCounts& pc = w.pass_counts;
+  ++pc.steps;
+  ++pc.passes;
   // More passes while some lane got a contact or limit state wrong: a vertex
   // that stuck but needed more friction than the cone allows slides, a limit
   // the new velocity would cross is switched on, a box-box point short of its
@@ -143,13 +146,23 @@ void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
     const Mask limits = blockMissedLimits(m, w);
     const Mask pushes = blockCorrectSelfContacts(m, w, live, f_other);
     if (stdx::none_of(slips || limits || pushes)) break;
+    ++pc.passes;
+    pc.slips += stdx::any_of(slips);
+    pc.limits += stdx::any_of(limits);
+    pc.pushes += stdx::any_of(pushes);
+    pc.lanes_needing += stdx::popcount(slips || limits || pushes);
     if (stdx::any_of(slips)) {
       Lanes unused(0.0);
       blockGroundContacts(m, w, unused);
     }
     if (stdx::any_of(limits)) blockJointTorques(m, w);
     sumForces(m, w, f_other);
-    articulatedBodyForward(m, w);
+    // A slip or a limit changes the implicit terms, so the inertias too; a
+    // box-box top-up changes forces alone.
+    if (stdx::any_of(slips || limits))
+      articulatedBodyForward(m, w);
+    else
+      articulatedForces(m, w);
   }
   if (m.options.ground) blockFinishGroundContacts(m, w, true);
 

@@ -39,6 +39,10 @@ struct TreeData : TreeState<T> {
   std::vector<algebra::M6<T>> I, IA, implicit_body;
   std::vector<algebra::V6<T>> v, c, pA, U, a, f_ext;
   std::vector<T> D, u;
+  // The pass's terms that do not depend on forces, kept for a pass that
+  // changes only forces: v x* I v, Ia c, 1 / D.
+  std::vector<algebra::V6<T>> bias_v, Iac;
+  std::vector<T> invD;
   // Per joint: motion subspace in L; the pass's inputs, the torque and the
   // implicit limit term h c + h^2 k (added to D); its output, the joint
   // acceleration.
@@ -64,6 +68,14 @@ void gravityForces(const Model& m, const TreeData<T>& t, std::vector<algebra::V6
 // is applied at the root but through f_ext[0].
 template <class T>
 void articulatedBodyForward(const Model& m, TreeData<T>& t);
+// Its two halves: the inertias (from positions, velocities and the implicit
+// terms), and the forces and accelerations (from tau and f_ext). After a
+// change of tau or f_ext alone, articulatedForces gives the same bits as
+// the whole pass.
+template <class T>
+void articulatedInertias(const Model& m, TreeData<T>& t);
+template <class T>
+void articulatedForces(const Model& m, TreeData<T>& t);
 
 // Spatial momentum about W's origin, and the total external force f_ext
 // about it.

@@ -121,6 +121,31 @@ TEST_P(WormDynamics, MassMatrixIsSymmetricPositiveDefinite) {
   EXPECT_NEAR(0.5 * nu.dot(H * nu), ke, 1e-12 * (1 + ke));
 }
 
+// The step's cheap corrective pass: after a change of forces and torques
+// alone, articulatedForces on the last pass's inertias gives the bits of a
+// whole pass (with implicit terms, as the step has them).
+TEST_P(WormDynamics, ForcesHalfAfterNewForcesEqualsAWholePass) {
+  DynCase c(ubot::buildWorm(moduleDescription(), GetParam()).model);
+  std::mt19937_64 rng(19 + GetParam());
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    c.randomize(rng);
+    for (double& d : c.t.implicit) d = u(rng) > 0 ? 0.01 * (1 + u(rng)) : 0.0;
+    for (auto& C : c.t.implicit_body)
+      for (int k = 0; k < 6; ++k) C(k, k) = 0.1 * (1 + u(rng));
+    articulatedBodyForward(c.m, c.t);
+    for (auto& f : c.t.f_ext)
+      for (double& x : f.e) x += u(rng);
+    for (double& tau : c.t.tau) tau += u(rng);
+    TreeData<double> whole = c.t;
+    articulatedBodyForward(c.m, whole);
+    articulatedForces(c.m, c.t);
+    for (int i = 0; i < c.m.numBodies(); ++i)
+      for (int k = 0; k < 6; ++k) ASSERT_EQ(c.t.a[i].e[k], whole.a[i].e[k]) << "body " << i;
+    for (int j = 0; j < c.m.numJoints(); ++j) ASSERT_EQ(c.t.qdd[j], whole.qdd[j]) << "joint " << j;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Worms, WormDynamics, ::testing::Values(1, 8, 16));
 
 // In free flight without gravity the rate of the spatial momentum is the sum
