@@ -12,7 +12,10 @@ void articulatedInertias(const Model& m, TreeData<T>& t) {
   // Rigid inertias plus the implicit contact terms, and the velocity-product
   // bias v x* I v (kinematics already done).
   for (int i = 0; i < nb; ++i) {
-    for (int k = 0; k < 36; ++k) t.IA[i].e[k] = t.I[i].e[k] + t.implicit_body[i].e[k];
+    if (t.has_implicit[i])
+      for (int k = 0; k < 36; ++k) t.IA[i].e[k] = t.I[i].e[k] + t.implicit_body[i].e[k];
+    else
+      t.IA[i] = t.I[i];
     t.bias_v[i] = crossForce(t.v[i], mul(t.I[i], t.v[i]));
   }
   // Leaves to root. Every quantity is in L: a child adds to its parent as it is.

@@ -65,7 +65,8 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count) {
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
   for (int i = 0; i < m.numBodies(); ++i) {
     w.f_ground[i] = zero6();
-    setZero(w.implicit_body[i]);
+    if (w.has_implicit[i]) setZero(w.implicit_body[i]);
+    w.has_implicit[i] = 0;
   }
   for (int b = 0; b < m.numBoxes(); ++b) {
     const Box& box = m.boxes[b];
@@ -137,6 +138,7 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count) {
       const V6 f = pointForce(x, gp.fn * nb + ft);
       for (int e = 0; e < 6; ++e) w.f_ground[i].e[e] += onlyWhere(touching, f.e[e]);
       addPointImplicit(w.implicit_body[i], x, n, onlyWhere(touching, Lanes(imp_n)), onlyWhere(sticking, Lanes(imp_t)));
+      w.has_implicit[i] = 1;
     }
   }
 }

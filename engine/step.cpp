@@ -173,7 +173,8 @@ void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
   if (floating) {
     // dH/dt = external force, with the implicit part of the contact forces:
     // the momentum the new velocities must carry.
-    for (int i = 0; i < m.numBodies(); ++i) w.f_ext[i] -= mul(w.implicit_body[i], w.a[i]);
+    for (int i = 0; i < m.numBodies(); ++i)
+      if (w.has_implicit[i]) w.f_ext[i] -= mul(w.implicit_body[i], w.a[i]);
     w.momentum += Lanes(h) * externalForceW(m, w);
     computeVelocities(m, w);
     conserveMomentum(m, w, w.momentum);

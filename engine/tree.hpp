@@ -37,6 +37,9 @@ struct TreeData : TreeState<T> {
   std::vector<algebra::M3<T>> R;
   std::vector<algebra::V3<T>> p;
   std::vector<algebra::M6<T>> I, IA, implicit_body;
+  // Per body: 0 when implicit_body is known to be zero in every lane (the
+  // ground law clears it for bodies far from the ground), so the passes skip it.
+  std::vector<unsigned char> has_implicit;
   std::vector<algebra::V6<T>> v, c, pA, U, a, f_ext;
   std::vector<T> D, u;
   // The pass's terms that do not depend on forces, kept for a pass that
