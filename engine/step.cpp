@@ -56,29 +56,39 @@ void gather(const Model& m, const BatchState& s, int first, int count, BlockWork
   }
 }
 
-void store(Soa& a, int row, int first, const bool keep[], const Lanes& x) {
+// A masked store: a full block writes its kept lanes in one instruction; the
+// last, short block lane by lane (its row may end before the register does).
+void storeRow(Soa& a, int row, int first, const bool keep[], const Mask& keep_mask, bool full, const Lanes& x) {
   double* p = a.row(row) + first;
+  if (full) {
+    stdx::where(keep_mask, x).copy_to(p, stdx::element_aligned);
+    return;
+  }
   for (int l = 0; l < kLaneWidth; ++l)
     if (keep[l]) p[l] = x[l];
 }
 
-void scatter(const Model& m, const BlockWorkspace& w, int first, const bool keep[], BatchState& s) {
+void scatter(const Model& m, const BlockWorkspace& w, int first, int count, const bool keep[], BatchState& s) {
+  Mask keep_mask(false);
+  for (int l = 0; l < kLaneWidth; ++l) keep_mask[l] = keep[l];
+  const bool full = count == kLaneWidth;
+  const auto store = [&](Soa& a, int row, const Lanes& x) { storeRow(a, row, first, keep, keep_mask, full, x); };
   for (int k = 0; k < 3; ++k) {
-    store(s.root_p, k, first, keep, w.root_p.e[k]);
-    store(s.root_w, k, first, keep, w.root_twist.e[k]);
-    store(s.root_v, k, first, keep, w.root_twist.e[3 + k]);
+    store(s.root_p, k, w.root_p.e[k]);
+    store(s.root_w, k, w.root_twist.e[k]);
+    store(s.root_v, k, w.root_twist.e[3 + k]);
   }
-  for (int k = 0; k < 4; ++k) store(s.root_quat, k, first, keep, w.root_quat[k]);
-  for (int k = 0; k < 6; ++k) store(s.momentum, k, first, keep, w.momentum.e[k]);
-  store(s.momentum_valid, 0, first, keep, maskToLanes(w.momentum_valid));
+  for (int k = 0; k < 4; ++k) store(s.root_quat, k, w.root_quat[k]);
+  for (int k = 0; k < 6; ++k) store(s.momentum, k, w.momentum.e[k]);
+  store(s.momentum_valid, 0, maskToLanes(w.momentum_valid));
   for (int j = 0; j < m.numJoints(); ++j) {
-    store(s.q, j, first, keep, w.q[j]);
-    store(s.qd, j, first, keep, w.qd[j]);
+    store(s.q, j, w.q[j]);
+    store(s.qd, j, w.qd[j]);
   }
   for (int r = 0; r < m.numGroundPoints(); ++r) {
-    for (int k = 0; k < 3; ++k) store(s.anchor, 3 * r + k, first, keep, w.anchor[r].e[k]);
-    store(s.ground_mode, r, first, keep, w.ground_mode[r]);
-    store(s.ground_force, r, first, keep, w.ground_force[r]);
+    for (int k = 0; k < 3; ++k) store(s.anchor, 3 * r + k, w.anchor[r].e[k]);
+    store(s.ground_mode, r, w.ground_mode[r]);
+    store(s.ground_force, r, w.ground_force[r]);
   }
 }
 
@@ -193,7 +203,7 @@ void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
     }
     s.contact_points[first + l] += ground_points[l] + w.contacts[l];
   }
-  scatter(m, w, first, keep, s);
+  scatter(m, w, first, count, keep, s);
 }
 
 }  // namespace
