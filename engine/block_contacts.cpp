@@ -1,5 +1,6 @@
 #include "block_contacts.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "self_contacts.hpp"
@@ -55,7 +56,7 @@ void addForces(const Model& m, const SelfContacts& sc, int l, std::vector<V6>& f
 
 }  // namespace
 
-void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count) {
+void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_slipped) {
   const Options& o = m.options;
   const ContactParams& cp = o.contact;
   const double h = o.dt;
@@ -64,6 +65,7 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count) {
   const double imp_n = h * cp.damping + h * h * cp.stiffness;
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
   for (int i = 0; i < m.numBodies(); ++i) {
+    if (only_slipped && !w.slipped[i]) continue;
     w.f_ground[i] = zero6();
     if (w.has_implicit[i]) setZero(w.implicit_body[i]);
     w.has_implicit[i] = 0;
@@ -71,6 +73,7 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count) {
   for (int b = 0; b < m.numBoxes(); ++b) {
     const Box& box = m.boxes[b];
     const int i = box.body;
+    if (only_slipped && !w.slipped[i]) continue;
     const V3 centre = mul(w.R[i], box.pose.p) + w.p[i];
     // A vertex touches only if depth - h vn > 0. |vn| is at most the box's
     // fastest point: skip a box none of whose vertices can reach the ground
@@ -151,6 +154,7 @@ Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
   const double imp_n = h * cp.damping + h * h * cp.stiffness;
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
   Mask violations(false);
+  if (!commit) std::fill(w.slipped.begin(), w.slipped.end(), 0);
   for (int b = 0; b < m.numBoxes(); ++b) {
     const int i = m.boxes[b].body;
     for (int k = 0; k < 8; ++k) {
@@ -174,6 +178,7 @@ Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
       // Static friction exceeded: slide, with the force on the cone.
       const Mask beyond = gp.sticking && size > limit;
       violations = violations || beyond;
+      if (stdx::any_of(beyond)) w.slipped[i] = 1;
       gp.must_slide = gp.must_slide || beyond;
       ft = select(beyond, (limit / select(beyond, size, Lanes(1.0))) * ft, ft);
       const Mask sticks = gp.sticking && !beyond;

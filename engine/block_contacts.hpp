@@ -8,7 +8,9 @@ namespace engine {
 
 // Writes w.f_ground, w.implicit_body and w.ground_points from the persistent
 // contact state; adds to count the vertices pressing on the ground, per lane.
-void blockGroundContacts(const Model& m, BlockWorkspace& w, lanes::Lanes& count);
+// With only_slipped, redoes only the bodies marked in w.slipped (after a
+// slip): the others' vertices have the same inputs, so the same results.
+void blockGroundContacts(const Model& m, BlockWorkspace& w, lanes::Lanes& count, bool only_slipped = false);
 
 // After an ABA: the vertices' actual forces; sticking vertices beyond the
 // friction cone are marked must_slide (the returned lanes had one). With

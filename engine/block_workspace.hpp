@@ -50,6 +50,9 @@ struct BlockWorkspace : TreeData<lanes::Lanes> {
   std::vector<lanes::V3> anchor;
   std::vector<lanes::Lanes> ground_mode, ground_force;
   std::vector<GroundPoint> ground_points;
+  // Per body: 1 when one of its vertices was found beyond the friction cone
+  // by the last blockFinishGroundContacts without commit, in any lane.
+  std::vector<unsigned char> slipped;
   std::vector<lanes::V3> box_centre;  // per box, in L
   // The momentum the integrator conserves, about W's origin.
   lanes::V6 momentum;

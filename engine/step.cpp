@@ -163,7 +163,7 @@ void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
     pc.lanes_needing += stdx::popcount(slips || limits || pushes);
     if (stdx::any_of(slips)) {
       Lanes unused(0.0);
-      blockGroundContacts(m, w, unused);
+      blockGroundContacts(m, w, unused, true);
     }
     if (stdx::any_of(limits)) blockJointTorques(m, w);
     sumForces(m, w, f_other);
