@@ -3,36 +3,49 @@
 namespace engine::algebra {
 
 template <class T>
-V6<T> solveSpd(const M6<T>& A, const V6<T>& b) {
+void choleskyFactor(const M6<T>& A, M6<T>& L) {
   using std::sqrt;
-  // A = L L^T, then forward and back substitution.
-  T L[6][6];
   for (int j = 0; j < 6; ++j) {
     T d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
-    L[j][j] = sqrt(d);
-    const T inv = 1.0 / L[j][j];
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    L(j, j) = sqrt(d);
+    const T inv = 1.0 / L(j, j);
     for (int i = j + 1; i < 6; ++i) {
       T s = A(i, j);
-      for (int k = 0; k < j; ++k) s -= L[i][k] * L[j][k];
-      L[i][j] = s * inv;
+      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+      L(i, j) = s * inv;
     }
   }
+}
+
+template <class T>
+V6<T> choleskySolve(const M6<T>& L, const V6<T>& b) {
   T y[6];
   for (int i = 0; i < 6; ++i) {
     T s = b.e[i];
-    for (int k = 0; k < i; ++k) s -= L[i][k] * y[k];
-    y[i] = s / L[i][i];
+    for (int k = 0; k < i; ++k) s -= L(i, k) * y[k];
+    y[i] = s / L(i, i);
   }
   V6<T> x;
   for (int i = 5; i >= 0; --i) {
     T s = y[i];
-    for (int k = i + 1; k < 6; ++k) s -= L[k][i] * x.e[k];
-    x.e[i] = s / L[i][i];
+    for (int k = i + 1; k < 6; ++k) s -= L(k, i) * x.e[k];
+    x.e[i] = s / L(i, i);
   }
   return x;
 }
 
+template <class T>
+V6<T> solveSpd(const M6<T>& A, const V6<T>& b) {
+  M6<T> L;
+  choleskyFactor(A, L);
+  return choleskySolve(L, b);
+}
+
+template void choleskyFactor(const M6<double>&, M6<double>&);
+template void choleskyFactor(const M6<lanes::Lanes>&, M6<lanes::Lanes>&);
+template V6<double> choleskySolve(const M6<double>&, const V6<double>&);
+template V6<lanes::Lanes> choleskySolve(const M6<lanes::Lanes>&, const V6<lanes::Lanes>&);
 template V6<double> solveSpd(const M6<double>&, const V6<double>&);
 template V6<lanes::Lanes> solveSpd(const M6<lanes::Lanes>&, const V6<lanes::Lanes>&);
 

@@ -213,6 +213,13 @@ inline V3<T> pointVelocity(const V6<T>& v, const V3<T>& x) {
 // the same operations in every lane). Defined for double and Lanes.
 template <class T>
 V6<T> solveSpd(const M6<T>& A, const V6<T>& b);
+// Its two halves, for several right-hand sides of one A: A = L L^T (L's
+// lower triangle, in an M6), then the two substitutions. The same bits as
+// solveSpd.
+template <class T>
+void choleskyFactor(const M6<T>& A, M6<T>& L);
+template <class T>
+V6<T> choleskySolve(const M6<T>& L, const V6<T>& b);
 
 // As Eigen values (one robot).
 inline Vec3 toEigen(const V3<double>& a) { return Vec3(a.e[0], a.e[1], a.e[2]); }

@@ -41,6 +41,7 @@ void articulatedInertias(const Model& m, TreeData<T>& t) {
       }
     t.Iac[i] = Iac;
   }
+  if (!m.options.fixed_base) choleskyFactor(t.IA[0], t.root_factor);
 }
 
 template <class T>
@@ -58,7 +59,7 @@ void articulatedForces(const Model& m, TreeData<T>& t) {
   if (m.options.fixed_base)
     t.a[0] = zero6<T>();
   else
-    t.a[0] = solveSpd(t.IA[0], zero6<T>() - t.pA[0]);
+    t.a[0] = choleskySolve(t.root_factor, zero6<T>() - t.pA[0]);
   // Root to leaves: accelerations.
   for (int i = 1; i < nb; ++i) {
     const int j = i - 1;

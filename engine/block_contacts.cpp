@@ -48,10 +48,15 @@ PairBodies pairBodies(const BlockWorkspace& w, int l, int a, int b) {
           {lane(w.v[a], l), lane(w.v[b], l)}};
 }
 
-// Adds lane l's box-box forces to f_other.
-void addForces(const Model& m, const SelfContacts& sc, int l, std::vector<V6>& f_other) {
-  for (int i = 0; i < m.numBodies(); ++i)
+// Adds lane l's box-box forces to f_other and clears them: only the bodies
+// an impulse touched.
+void addForces(const Model& m, SelfContacts& sc, int l, std::vector<V6>& f_other) {
+  for (int i = 0; i < m.numBodies(); ++i) {
+    if (!sc.touched[i]) continue;
     for (int e = 0; e < 6; ++e) f_other[i].e[e][l] += sc.force[i][e];
+    sc.force[i].setZero();
+    sc.touched[i] = 0;
+  }
 }
 
 }  // namespace
@@ -204,7 +209,6 @@ void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std
     const Box& box = m.boxes[b];
     w.box_centre[b] = mul(w.R[box.body], box.pose.p) + w.p[box.body];
   }
-  bool touched[kLaneWidth] = {};
   for (int k = 0; k < static_cast<int>(m.box_pairs.size()); ++k) {
     const auto [ia, ib] = m.box_pairs[k];
     const double reach = m.boxes[ia].half.norm() + m.boxes[ib].half.norm();
@@ -213,10 +217,6 @@ void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std
     for (int l = 0; l < kLaneWidth; ++l) {
       if (!near[l] || !live[l]) continue;
       SelfContacts& sc = w.self_contacts[l];
-      if (!touched[l]) {  // the lane's forces from box-box contacts, from zero
-        for (Vec6& f : sc.force) f.setZero();
-        touched[l] = true;
-      }
       const PairBodies pb = pairBodies(w, l, m.boxes[ia].body, m.boxes[ib].body);
       w.contacts[l] += addBoxPairContacts(m, k, pb, lane(w.box_centre[ia], l), lane(w.box_centre[ib], l), sc);
     }
@@ -230,11 +230,11 @@ Mask blockCorrectSelfContacts(const Model& m, BlockWorkspace& w, const bool live
   for (int l = 0; l < kLaneWidth; ++l) {
     SelfContacts& sc = w.self_contacts[l];
     if (!live[l] || sc.count == 0) continue;
-    for (int i = 0; i < m.numBodies(); ++i) {
-      sc.v[i] = lane(w.v[i], l);
-      sc.a[i] = lane(w.a[i], l);
-      sc.force[i].setZero();
-    }
+    for (int k = 0; k < sc.count; ++k)  // the bodies the points are on
+      for (const int i : {sc.points[k].a, sc.points[k].b}) {
+        sc.v[i] = lane(w.v[i], l);
+        sc.a[i] = lane(w.a[i], l);
+      }
     if (correctSelfContacts(m, sc) == 0) continue;
     corrected[l] = true;
     addForces(m, sc, l, f_other);

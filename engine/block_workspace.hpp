@@ -15,8 +15,8 @@ namespace engine {
 // they are found and pushed lane by lane, on doubles.
 struct SelfContacts {
   explicit SelfContacts(const Model& m)
-      : points(8 * m.box_pairs.size()), force(m.numBodies(), Vec6::Zero()), v(m.numBodies(), Vec6::Zero()),
-        a(m.numBodies(), Vec6::Zero()) {}
+      : points(8 * m.box_pairs.size()), force(m.numBodies(), Vec6::Zero()), touched(m.numBodies(), 0),
+        v(m.numBodies(), Vec6::Zero()), a(m.numBodies(), Vec6::Zero()) {}
   struct Point {
     int a = 0, b = 0;                         // bodies; the normal points from a to b
     Vec3 x = Vec3::Zero(), n = Vec3::Zero();  // point and normal, in L
@@ -27,7 +27,8 @@ struct SelfContacts {
   };
   std::vector<Point> points;  // capacity: 8 per collision pair
   int count = 0;
-  std::vector<Vec6> force;    // per body, in L
+  std::vector<Vec6> force;    // per body, in L; zero where touched is 0
+  std::vector<unsigned char> touched;  // per body: force got an impulse since it was last handed on
   std::vector<Vec6> v, a;     // per body, in L: the lane's velocities and accelerations, for the top-up
 };
 

@@ -34,6 +34,7 @@ void addImpulse(SelfContacts& sc, const Point& p, const Vec3& impulse, double h)
   const Vec6 f = pointForce(p.x, impulse / h);  // on b
   sc.force[p.b] += f;
   sc.force[p.a] -= f;
+  sc.touched[p.a] = sc.touched[p.b] = 1;
 }
 
 // Coulomb friction up to the impulse that would stop the slip, from the

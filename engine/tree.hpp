@@ -43,9 +43,10 @@ struct TreeData : TreeState<T> {
   std::vector<algebra::V6<T>> v, c, pA, U, a, f_ext;
   std::vector<T> D, u;
   // The pass's terms that do not depend on forces, kept for a pass that
-  // changes only forces: v x* I v, Ia c, 1 / D.
+  // changes only forces: v x* I v, Ia c, 1 / D, the root's Cholesky factor.
   std::vector<algebra::V6<T>> bias_v, Iac;
   std::vector<T> invD;
+  algebra::M6<T> root_factor;
   // Per joint: motion subspace in L; the pass's inputs, the torque and the
   // implicit limit term h c + h^2 k (added to D); its output, the joint
   // acceleration.
