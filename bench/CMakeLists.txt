@@ -1,7 +1,7 @@
 # `ubot bench` (the episodes in our engine and the peers) and the Google
 # Benchmarks (docs/performance.md); the cross-check against Bullet
 # (validation/, docs/validation.md).
-add_library(ubot_bench_core bench_case.cpp bench_ours.cpp)
+add_library(ubot_bench_core bench_case.cpp bench_ours.cpp bench_evolve.cpp)
 target_link_libraries(ubot_bench_core PUBLIC ubot_robots PRIVATE TBB::tbb)
 
 add_subdirectory(peers)

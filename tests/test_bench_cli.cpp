@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -98,6 +99,51 @@ TEST(BenchCli, BadOptionsGetOneLineAndExitCode2) {
   expectUsageError("bench --controller hop", "allowed: independent, wave, two-joint-wave");
   expectUsageError("bench --batch many", "--batch");
   expectUsageError("bench --module /nonexistent.json", "/nonexistent.json: cannot open");
+}
+
+// --evolve: whole OB-PSO runs at 1 thread and at --threads, in a scratch
+// directory that is gone afterwards.
+TEST(BenchCli, EvolveMeasuresWholeRunsAtOneThreadAndMore) {
+  namespace fs = std::filesystem;
+  const auto scratch = [] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+      n += e.path().filename().string().rfind("ubot-bench-evolve-", 0) == 0;
+    return n;
+  };
+  const int before = scratch();
+  const cli::Result r =
+      run("bench --evolve --robot worm-2 --batch 3 --runs 2 --generations 2 --seconds 1 --threads 2 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["episodes"].get<long>(), 2 * 2 * 3);
+  EXPECT_EQ(j["algorithm"], "ob-pso");
+  EXPECT_EQ(j["controller"], "two-joint-wave");
+  // Blocks are whole: 3 robots pay for one block of lanes.
+  const double lanes = j["lanes_per_episode"];
+  EXPECT_GE(lanes, 4.0 / 3.0);
+  EXPECT_DOUBLE_EQ(lanes * 3, std::round(lanes * 3));
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_EQ(j["rows"][0]["threads"].get<int>(), 1);
+  EXPECT_EQ(j["rows"][0]["concurrent_runs"].get<int>(), 1);
+  EXPECT_EQ(j["rows"][1]["threads"].get<int>(), 2);
+  EXPECT_EQ(j["rows"][1]["concurrent_runs"].get<int>(), 2);
+  for (const auto& row : j["rows"]) {
+    const double rate = row["episodes_per_s"], wall = row["wall_s"];
+    EXPECT_TRUE(std::isfinite(rate) && rate > 0);
+    EXPECT_NEAR(rate * wall, 12.0, 1e-6);
+  }
+  EXPECT_EQ(scratch(), before);
+  const cli::Result text = run("bench --evolve --robot worm-2 --batch 3 --runs 1 --generations 1 --seconds 1");
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_TRUE(contains(text.out, "episodes/s"));
+  EXPECT_TRUE(contains(text.out, "SIMD lanes stepped per episode"));
+}
+
+TEST(BenchCli, EvolveBadOptionsGetOneLineAndExitCode2) {
+  expectUsageError("bench --evolve --runs 0", "--runs 0: allowed 1 .. 1000");
+  expectUsageError("bench --evolve --generations 0", "--generations 0");
+  expectUsageError("bench --evolve --peers", "--peers: not with --evolve");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "arguments.hpp"
+#include "bench/bench_evolve.hpp"
 #include "bench/bench_report.hpp"
 #include "commands.hpp"
 #include "ubot/catalogue.hpp"
@@ -45,7 +46,40 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
                 "MuJoCo raises any below 2 dt to 2 dt)")
       ->capture_default_str();
   b->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
+  b->add_flag("--evolve", o.evolve,
+              "Measure whole evolution runs instead: OB-PSO with --batch particles, --runs runs of --generations "
+              "generations, every generation saved, at 1 thread and then at --threads");
+  b->add_option("--runs", o.runs, "With --evolve: runs (1 .. 1000)")->capture_default_str();
+  b->add_option("--generations", o.generations, "With --evolve: generations per run (1 .. 1000000)")
+      ->capture_default_str();
 }
+
+namespace {
+
+int runEvolveBench(const BenchOptions& o) {
+  if (o.peers) throw ubot::InputError("--peers: not with --evolve (the peers run episodes, not evolution)");
+  bench::EvolveBenchCase c;
+  c.options.robot = o.robot;
+  c.options.controller = o.controller;
+  c.options.algorithm = "ob-pso";
+  c.options.particles = o.batch;
+  c.options.runs = o.runs;
+  c.options.generations = o.generations;
+  c.options.seed = o.seed;
+  if (o.seconds) c.options.seconds = *o.seconds;
+  c.options.module_file = o.module_file;
+  c.threads = {1};
+  if (o.threads > 1) c.threads.push_back(o.threads);
+  const bench::EvolveBench b = bench::runEvolveBench(c);
+  c.options.controller = ubot::controllerName(ubot::parseController(o.controller));
+  if (o.json)
+    std::cout << bench::evolveBenchJson(c, b).dump(2) << "\n";
+  else
+    std::cout << bench::evolveBenchText(c, b);
+  return 0;
+}
+
+}  // namespace
 
 int runBench(const BenchOptions& o) {
   if (o.batch < 1 || o.batch > kMaxBatch)
@@ -53,6 +87,7 @@ int runBench(const BenchOptions& o) {
   if (o.threads < 1 || o.threads > kMaxThreads)
     throw ubot::InputError("--threads " + std::to_string(o.threads) + ": allowed 1 .. " +
                            std::to_string(kMaxThreads));
+  if (o.evolve) return runEvolveBench(o);
   if (o.repetitions < 1 || o.repetitions > kMaxRepetitions)
     throw ubot::InputError("--repetitions " + std::to_string(o.repetitions) + ": allowed 1 .. " +
                            std::to_string(kMaxRepetitions));

@@ -20,6 +20,9 @@ struct BenchOptions {
   bool peers = false;
   double mujoco_timeconst = 0.004;  // s
   std::string module_file;
+  bool evolve = false;  // whole evolution runs instead of episodes
+  long runs = 4;
+  long generations = 5;
 };
 
 void addBenchCommand(CLI::App& app, BenchOptions& o);
