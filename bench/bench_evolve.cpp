@@ -35,7 +35,6 @@ EvolveBench runEvolveBench(const EvolveBenchCase& c) {
   const long particles = c.options.particles;
   b.episodes = c.options.runs * c.options.generations * particles;
   const long width = engine::BatchState::kLanesPerBlock;
-  b.lanes_per_episode = static_cast<double>((particles + width - 1) / width * width) / particles;
   for (const int threads : c.threads) {
     const ScratchDir dir;
     ubot::EvolveOptions o = c.options;
@@ -46,7 +45,10 @@ EvolveBench runEvolveBench(const EvolveBenchCase& c) {
     const auto start = std::chrono::steady_clock::now();
     evolution.evolve();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    b.rows.push_back({threads, evolution.concurrentRuns(), wall, static_cast<double>(b.episodes) / wall});
+    const long batch = static_cast<long>(evolution.pooledRuns()) * particles;
+    const double lanes = static_cast<double>((batch + width - 1) / width * width) / static_cast<double>(batch);
+    b.rows.push_back(
+        {threads, evolution.concurrentRuns(), evolution.pooledRuns(), lanes, wall, static_cast<double>(b.episodes) / wall});
   }
   return b;
 }
@@ -58,15 +60,16 @@ std::string evolveBenchText(const EvolveBenchCase& c, const EvolveBench& b) {
     << " particles, " << o.runs << " runs x " << o.generations << " generations (" << b.episodes
     << " episodes per row), every generation saved\n";
   char line[160];
-  std::snprintf(line, sizeof line, "%7s  %15s  %8s  %10s  %11s\n", "threads", "concurrent runs", "wall s",
-                "episodes/s", "vs first row");
+  std::snprintf(line, sizeof line, "%7s  %15s  %14s  %13s  %8s  %10s  %12s\n", "threads", "concurrent runs",
+                "runs per batch", "lanes/episode", "wall s", "episodes/s", "vs first row");
   s << line;
   for (const EvolveBenchRow& r : b.rows) {
-    std::snprintf(line, sizeof line, "%7d  %15zu  %8.2f  %10.1f  %11.2f\n", r.threads, r.concurrent_runs, r.wall_s,
-                  r.episodes_per_s, r.episodes_per_s / b.rows.front().episodes_per_s);
+    std::snprintf(line, sizeof line, "%7d  %15zu  %14zu  %13.2f  %8.2f  %10.1f  %12.2f\n", r.threads,
+                  r.concurrent_runs, r.pooled_runs, r.lanes_per_episode, r.wall_s, r.episodes_per_s,
+                  r.episodes_per_s / b.rows.front().episodes_per_s);
     s << line;
   }
-  std::snprintf(line, sizeof line, "SIMD lanes stepped per episode: %.2f (blocks of %d lanes)\n", b.lanes_per_episode,
+  std::snprintf(line, sizeof line, "(lanes/episode: SIMD lanes stepped per episode, in whole blocks of %d)\n",
                 engine::BatchState::kLanesPerBlock);
   s << line;
   return s.str();
@@ -78,12 +81,13 @@ nlohmann::json evolveBenchJson(const EvolveBenchCase& c, const EvolveBench& b) {
   for (const EvolveBenchRow& r : b.rows)
     rows.push_back({{"threads", r.threads},
                     {"concurrent_runs", r.concurrent_runs},
+                    {"pooled_runs", r.pooled_runs},
+                    {"lanes_per_episode", r.lanes_per_episode},
                     {"wall_s", r.wall_s},
                     {"episodes_per_s", r.episodes_per_s}});
   return {{"robot", o.robot},          {"controller", o.controller}, {"algorithm", "ob-pso"},
           {"particles", o.particles},  {"runs", o.runs},             {"generations", o.generations},
-          {"episodes", b.episodes},    {"lanes_per_episode", b.lanes_per_episode},
-          {"rows", rows}};
+          {"episodes", b.episodes},    {"rows", rows}};
 }
 
 }  // namespace bench

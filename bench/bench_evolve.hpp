@@ -18,13 +18,14 @@ struct EvolveBenchCase {
 struct EvolveBenchRow {
   int threads = 1;
   std::size_t concurrent_runs = 1;
+  std::size_t pooled_runs = 1;     // runs per evaluated batch
+  double lanes_per_episode = 0;    // SIMD lanes stepped per episode: blocks are whole
   double wall_s = 0;
   double episodes_per_s = 0;
 };
 
 struct EvolveBench {
-  long episodes = 0;             // per row: runs x generations x particles
-  double lanes_per_episode = 0;  // SIMD lanes stepped per episode: blocks are whole
+  long episodes = 0;  // per row: runs x generations x particles
   std::vector<EvolveBenchRow> rows;
 };
 

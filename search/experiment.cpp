@@ -227,20 +227,52 @@ void ExperimentRunner::advanceRun(std::size_t r) {
   saveRun(slot.files, *slot.run, plan_.layout);
 }
 
-void ExperimentRunner::evolve(std::size_t concurrent, const ExperimentHooks& hooks) {
-  PoolHooks pool;
+void ExperimentRunner::advanceRuns(std::span<const std::size_t> runs) {
+  if (runs.size() == 1) return advanceRun(runs[0]);
+  std::vector<double> genes;
+  std::size_t n = 0;
+  for (const std::size_t r : runs) {
+    if (!owns(r)) throw std::logic_error("run " + std::to_string(r) + " is another rank's");
+    const SearchRun& run = *slots_.at(r)->run;
+    if (run.done()) throw std::logic_error("run " + std::to_string(r) + " has finished");
+    genes.insert(genes.end(), run.positions().begin(), run.positions().end());
+    n += run.particles();
+  }
+  std::vector<EvalResult> results(n);
+  slots_.at(runs[0])->problem->evaluate(genes, n, results);
+  std::size_t first = 0;
+  for (const std::size_t r : runs) {
+    Slot& slot = *slots_[r];
+    const std::size_t k = slot.run->particles();
+    slot.run->tell(std::span<EvalResult>(results).subspan(first, k));
+    first += k;
+    saveRun(slot.files, *slot.run, plan_.layout);
+  }
+}
+
+void ExperimentRunner::evolve(std::size_t concurrent, const ExperimentHooks& hooks, std::size_t pool) {
+  PoolHooks pool_hooks;
   if (hooks.generation_saved)
-    pool.generation_saved = [&](std::size_t, std::size_t run, double best) { hooks.generation_saved(run, best); };
-  pool.stop_requested = hooks.stop_requested;
-  evolveTogether({this}, concurrent, pool);
+    pool_hooks.generation_saved = [&](std::size_t, std::size_t run, double best) { hooks.generation_saved(run, best); };
+  pool_hooks.stop_requested = hooks.stop_requested;
+  evolveTogether({this}, concurrent, pool_hooks, pool);
 }
 
 void evolveTogether(const std::vector<ExperimentRunner*>& experiments, std::size_t concurrent,
-                    const PoolHooks& hooks) {
-  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (experiment, run), unfinished ones
+                    const PoolHooks& hooks, std::size_t pool) {
+  // A job: up to `pool` unfinished runs of one experiment, evolved in lockstep.
+  struct Job {
+    std::size_t experiment;
+    std::vector<std::size_t> runs;
+  };
+  std::vector<Job> jobs;
+  pool = std::max<std::size_t>(1, pool);
   for (std::size_t e = 0; e < experiments.size(); ++e)
-    for (std::size_t r = 0; r < experiments[e]->plan().runs; ++r)
-      if (!experiments[e]->runDone(r)) jobs.emplace_back(e, r);
+    for (std::size_t r = 0; r < experiments[e]->plan().runs; ++r) {
+      if (experiments[e]->runDone(r)) continue;
+      if (jobs.empty() || jobs.back().experiment != e || jobs.back().runs.size() == pool) jobs.push_back({e, {}});
+      jobs.back().runs.push_back(r);
+    }
   if (jobs.empty()) return;
   const int workers = static_cast<int>(std::max<std::size_t>(1, std::min(concurrent, jobs.size())));
   const auto stopRequested = [&] { return hooks.stop_requested && hooks.stop_requested(); };
@@ -255,11 +287,14 @@ void evolveTogether(const std::vector<ExperimentRunner*>& experiments, std::size
         for (int w = range.begin(); w != range.end(); ++w) {
           try {
             for (std::size_t j = next++; j < jobs.size(); j = next++) {
-              const auto [e, r] = jobs[j];
+              const std::size_t e = jobs[j].experiment;
               ExperimentRunner& experiment = *experiments[e];
-              while (!experiment.runDone(r) && !stop && !stopRequested()) {
-                experiment.advanceRun(r);
-                if (hooks.generation_saved) hooks.generation_saved(e, r, experiment.run(r).best().objective);
+              std::vector<std::size_t> left = jobs[j].runs;
+              while (!left.empty() && !stop && !stopRequested()) {
+                experiment.advanceRuns(left);
+                if (hooks.generation_saved)
+                  for (const std::size_t r : left) hooks.generation_saved(e, r, experiment.run(r).best().objective);
+                std::erase_if(left, [&](std::size_t r) { return experiment.runDone(r); });
               }
             }
           } catch (...) {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -99,10 +100,17 @@ class ExperimentRunner {
   // the calling thread's oneTBB arena, each generation saved before the next.
   // Returns early, everything saved, when hooks.stop_requested says so; an
   // exception from a run stops the others and is rethrown.
-  void evolve(std::size_t concurrent, const ExperimentHooks& hooks = {});
+  // With pool > 1, each worker evolves up to `pool` runs in lockstep, their
+  // swarms evaluated as one batch (advanceRuns): fuller SIMD blocks and more
+  // of them to share among threads. The problems of one experiment must then
+  // be interchangeable (one factory's, stateless); the results are the same.
+  void evolve(std::size_t concurrent, const ExperimentHooks& hooks = {}, std::size_t pool = 1);
 
   // Evaluates run r's next generation and saves it (r evolved here, not done).
   void advanceRun(std::size_t r);
+  // The same for several runs at once: their positions in one evaluate call
+  // of the first run's problem, then each run told its share and saved.
+  void advanceRuns(std::span<const std::size_t> runs);
   bool runDone(std::size_t r) const;  // true for a run not evolved here
 
  private:
@@ -124,7 +132,8 @@ struct PoolHooks {
   std::function<void(std::size_t experiment, std::size_t run, double best_objective)> generation_saved;
   std::function<bool()> stop_requested;
 };
+// pool: as ExperimentRunner::evolve; a worker pools only runs of one experiment.
 void evolveTogether(const std::vector<ExperimentRunner*>& experiments, std::size_t concurrent,
-                    const PoolHooks& hooks = {});
+                    const PoolHooks& hooks = {}, std::size_t pool = 1);
 
 }  // namespace ubot::search

@@ -58,12 +58,13 @@ bool SearchRun::noveltyPhase() const noexcept {
   }
 }
 
-std::vector<Individual> SearchRun::evaluatePositions() {
+std::vector<Individual> SearchRun::individualsFrom(std::span<EvalResult> results) {
   const std::size_t n = swarm_.size;
   const std::size_t genes = swarm_.genes;
   const std::size_t dim = problem_->behaviourDim();
-  std::vector<EvalResult> results(n);
-  problem_->evaluate(swarm_.position, n, results);
+  if (results.size() != n)
+    throw std::invalid_argument("SearchRun::tell: " + std::to_string(results.size()) + " results for " +
+                                std::to_string(n) + " particles");
 
   std::vector<Individual> current(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -103,8 +104,17 @@ void SearchRun::step() {
   if (done())
     throw std::logic_error("SearchRun::step: the run has finished its " +
                            std::to_string(totalGenerations(config_)) + " generations");
+  std::vector<EvalResult> results(swarm_.size);
+  problem_->evaluate(swarm_.position, swarm_.size, results);
+  tell(results);
+}
+
+void SearchRun::tell(std::span<EvalResult> results) {
+  if (done())
+    throw std::logic_error("SearchRun::tell: the run has finished its " +
+                           std::to_string(totalGenerations(config_)) + " generations");
   const bool novelty = noveltyPhase();
-  const std::vector<Individual> current = evaluatePositions();
+  const std::vector<Individual> current = individualsFrom(results);
   const std::size_t n = current.size();
 
   GenerationRecord record;

@@ -59,6 +59,13 @@ class SearchRun {
   // Throws std::logic_error when done().
   void step();
   void runToEnd();
+  // step() in two halves, for a caller that evaluates several runs' swarms
+  // in one batch: the positions to evaluate (particles x genes, row-major),
+  // then the rest of the step from their results (one per particle, in
+  // order). step() is evaluate(positions()) then tell(...); the same bits.
+  std::span<const double> positions() const noexcept { return swarm_.position; }
+  std::size_t particles() const noexcept { return swarm_.size; }
+  void tell(std::span<EvalResult> results);
 
   const Config& config() const noexcept { return config_; }
   std::size_t generation() const noexcept { return generation_; }  // generations completed
@@ -75,7 +82,7 @@ class SearchRun {
   struct Uninitialised {};
   SearchRun(Uninitialised, const Config& config, Problem& problem);
 
-  std::vector<Individual> evaluatePositions();
+  std::vector<Individual> individualsFrom(std::span<EvalResult> results);
   void updatePbests(const std::vector<Individual>& current, const std::vector<double>& fitness);
   void startObjectivePhase();
 

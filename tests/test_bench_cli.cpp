@@ -119,11 +119,11 @@ TEST(BenchCli, EvolveMeasuresWholeRunsAtOneThreadAndMore) {
   EXPECT_EQ(j["episodes"].get<long>(), 2 * 2 * 3);
   EXPECT_EQ(j["algorithm"], "ob-pso");
   EXPECT_EQ(j["controller"], "two-joint-wave");
+  ASSERT_EQ(j["rows"].size(), 2u);
   // Blocks are whole: 3 robots pay for one block of lanes.
-  const double lanes = j["lanes_per_episode"];
+  const double lanes = j["rows"][0]["lanes_per_episode"];
   EXPECT_GE(lanes, 4.0 / 3.0);
   EXPECT_DOUBLE_EQ(lanes * 3, std::round(lanes * 3));
-  ASSERT_EQ(j["rows"].size(), 2u);
   EXPECT_EQ(j["rows"][0]["threads"].get<int>(), 1);
   EXPECT_EQ(j["rows"][0]["concurrent_runs"].get<int>(), 1);
   EXPECT_EQ(j["rows"][1]["threads"].get<int>(), 2);
@@ -137,7 +137,7 @@ TEST(BenchCli, EvolveMeasuresWholeRunsAtOneThreadAndMore) {
   const cli::Result text = run("bench --evolve --robot worm-2 --batch 3 --runs 1 --generations 1 --seconds 1");
   ASSERT_EQ(text.code, 0) << text.out;
   EXPECT_TRUE(contains(text.out, "episodes/s"));
-  EXPECT_TRUE(contains(text.out, "SIMD lanes stepped per episode"));
+  EXPECT_TRUE(contains(text.out, "lanes/episode"));
 }
 
 TEST(BenchCli, EvolveBadOptionsGetOneLineAndExitCode2) {

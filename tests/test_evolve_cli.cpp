@@ -87,6 +87,20 @@ TEST(EvolveCli, SameFilesAtOneAndTwoThreads) {
   cli::expectSameFiles(one, two);
 }
 
+// Runs evaluated as one batch (--pool-runs): the files of runs evaluated
+// alone, in pools of all the runs and in pools of 2 and 1.
+TEST(EvolveCli, PooledRunsGiveTheFilesOfRunsEvaluatedAlone) {
+  const std::string alone = freshDir("pool-1"), all = freshDir("pool-3"), mixed = freshDir("pool-2");
+  const std::string args = kTiny + "--algorithm hybrid --behaviour 2 --generations 6 --runs 3 ";
+  ASSERT_EQ(cli::run(args + "--threads 1 --out " + alone).code, 0);
+  const cli::Result r = cli::run(args + "--threads 2 --concurrent-runs 3 --pool-runs 3 --out " + all);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(contains(r.out, "3 per batch")) << r.out;
+  ASSERT_EQ(cli::run(args + "--threads 1 --concurrent-runs 3 --pool-runs 2 --out " + mixed).code, 0);
+  cli::expectSameFiles(alone, all);
+  cli::expectSameFiles(alone, mixed);
+}
+
 // Waits until run 0 has saved at least `rows` generations; false if the
 // process ended first.
 bool waitForGenerations(pid_t pid, const std::string& dir, int rows) {
@@ -185,6 +199,7 @@ TEST(EvolveCli, BadArgumentsGetOneLineNamingTheOptionAndExitCode2) {
   expectUsageError(kTiny + "--algorithm hybrid --generations 4 --novelty-generations 5 --out " + dir,
                    "--novelty-generations 5: allowed 0 .. 4");
   expectUsageError(kTiny + "--algorithm ob-pso --threads 0 --out " + dir, "--threads 0: allowed 1 ..");
+  expectUsageError(kTiny + "--algorithm ob-pso --pool-runs 0 --out " + dir, "--pool-runs 0: allowed 1 .. 1000");
   expectUsageError("evolve --robot worm-2 --algorithm ob-pso --seconds 0.5 --out " + dir, "--seconds 0.5");
   expectUsageError(kTiny + "--algorithm ob-pso", "--out DIR is required");
   EXPECT_FALSE(fs::exists(dir)) << "nothing written for bad arguments";

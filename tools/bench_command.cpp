@@ -52,6 +52,9 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   b->add_option("--runs", o.runs, "With --evolve: runs (1 .. 1000)")->capture_default_str();
   b->add_option("--generations", o.generations, "With --evolve: generations per run (1 .. 1000000)")
       ->capture_default_str();
+  b->add_option("--concurrent-runs", o.concurrent_runs,
+                "With --evolve: runs evolved at once (default: as many as threads; 1: one run's batch on every thread)");
+  b->add_option("--pool-runs", o.pool_runs, "With --evolve: of those, runs evaluated as one batch (default 1)");
 }
 
 namespace {
@@ -68,6 +71,8 @@ int runEvolveBench(const BenchOptions& o) {
   c.options.seed = o.seed;
   if (o.seconds) c.options.seconds = *o.seconds;
   c.options.module_file = o.module_file;
+  c.options.concurrent_runs = o.concurrent_runs;
+  c.options.pool_runs = o.pool_runs;
   c.threads = {1};
   if (o.threads > 1) c.threads.push_back(o.threads);
   const bench::EvolveBench b = bench::runEvolveBench(c);

@@ -23,6 +23,8 @@ struct BenchOptions {
   bool evolve = false;  // whole evolution runs instead of episodes
   long runs = 4;
   long generations = 5;
+  int concurrent_runs = 0;  // 0: as many as threads
+  int pool_runs = 0;        // 0: 1
 };
 
 void addBenchCommand(CLI::App& app, BenchOptions& o);

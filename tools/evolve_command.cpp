@@ -54,6 +54,9 @@ void addEvolveCommand(CLI::App& app, EvolveArguments& a) {
   c->add_option("--concurrent-runs", o.concurrent_runs,
                 "Runs evolved at once, each evaluating its swarm as one batch (default: as many as threads; "
                 "1: one run at a time, its batch spread over the threads)");
+  c->add_option("--pool-runs", o.pool_runs,
+                "Of the runs evolved at once, how many evaluate their swarms as one batch: fuller SIMD blocks "
+                "(default 1; results do not depend on it)");
 }
 
 namespace {
@@ -119,6 +122,7 @@ int runEvolve(EvolveArguments& a, const MpiRanks& ranks) {
               << e.plan.totalGenerations() << " generations x " << e.options.particles << " particles, "
               << e.options.seconds << " s episodes; " << evolution.threads() << " threads, "
               << evolution.concurrentRuns() << " run(s) at a time";
+    if (evolution.pooledRuns() > 1) std::cerr << ", " << evolution.pooledRuns() << " per batch";
     if (ranks.shared()) std::cerr << " on each of " << ranks.ranks() << " ranks (the progress: rank 0's runs)";
     std::cerr << " -> " << evolution.dir() << "\n";
   }

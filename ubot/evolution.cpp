@@ -25,6 +25,8 @@ void checkParallelism(const EvolveOptions& o) {
   if (wasGiven(o, "threads") && o.threads == 0) bad("--threads 0: allowed 1 .. 1024");
   if (wasGiven(o, "concurrent-runs") && o.concurrent_runs == 0)
     bad("--concurrent-runs 0: allowed 1 .. " + std::to_string(max_runs));
+  if (o.pool_runs < 0 || o.pool_runs > max_runs || (wasGiven(o, "pool-runs") && o.pool_runs == 0))
+    bad("--pool-runs " + std::to_string(o.pool_runs) + ": allowed 1 .. " + std::to_string(max_runs));
 }
 
 }  // namespace
@@ -41,6 +43,7 @@ Evolution::Evolution(const EvolveOptions& options, search::RunShare share) {
   concurrent_ = std::min<std::size_t>(options.concurrent_runs > 0 ? static_cast<std::size_t>(options.concurrent_runs)
                                                                   : static_cast<std::size_t>(threads_),
                                       experiment_.plan.runs);
+  pool_ = std::min<std::size_t>(options.pool_runs > 0 ? static_cast<std::size_t>(options.pool_runs) : 1, concurrent_);
   const FitnessOracle& oracle = *experiment_.oracle;
   const int behaviour = experiment_.behaviour;
   runner_ = std::make_unique<search::ExperimentRunner>(
@@ -59,7 +62,8 @@ std::size_t Evolution::totalGenerations() const {
 
 void Evolution::evolve(const search::ExperimentHooks& hooks) {
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads_));
-  runner_->evolve(concurrent_, hooks);
+  // concurrent_ runs at a time, in workers of pool_ runs whose swarms are one batch.
+  runner_->evolve((concurrent_ + pool_ - 1) / pool_, hooks, pool_);
 }
 
 }  // namespace ubot

@@ -28,6 +28,7 @@ class Evolution {
   bool resuming() const { return resuming_; }
   int threads() const { return threads_; }                 // oneTBB threads used by evolve()
   std::size_t concurrentRuns() const { return concurrent_; }
+  std::size_t pooledRuns() const { return pool_; }  // runs per evaluated batch
   std::size_t totalGenerations() const;                    // of the runs evolved here
   std::size_t generationsDone() const { return runner_->generationsDone(); }
   std::vector<search::RunOutcome> outcomes() const { return runner_->outcomes(); }
@@ -43,6 +44,7 @@ class Evolution {
   bool resuming_ = false;
   int threads_ = 1;
   std::size_t concurrent_ = 1;
+  std::size_t pool_ = 1;
   std::unique_ptr<search::ExperimentRunner> runner_;
 };
 

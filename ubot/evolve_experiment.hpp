@@ -35,6 +35,7 @@ struct EvolveOptions {
   std::string resume;             // or the directory of one to continue
   int threads = 0;                // 0: every core
   int concurrent_runs = 0;        // 0: as many as threads
+  int pool_runs = 0;              // runs of the concurrent ones evaluated as one batch; 0: 1
   // Names of the options given explicitly (as experiment.json's "options"
   // keys: "particles", "seed", ...): with `resume`, each must agree with the
   // stored experiment, and `threads` or `concurrent_runs` given as 0 is refused.
