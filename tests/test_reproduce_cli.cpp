@@ -125,18 +125,21 @@ TEST(ReproduceCli, ItsPValueIsTheOneUbotStatsComputes) {
     }
 }
 
-TEST(ReproduceCli, StoppedByCtrlCAndRunAgainGivesTheFilesOfAnUninterruptedStudy) {
+TEST(ReproduceCli, StoppedByCtrlCAndRunAgainPooledGivesTheFilesOfAnUninterruptedStudy) {
   const fs::path base = scratch("resume");
   const std::string grid = gridFile(base, 6);
   const fs::path whole = base / "whole", cut = base / "cut";
   ASSERT_EQ(cli::run("reproduce " + grid + " --out " + whole.string()).code, 0);
   // SIGINT part-way (or after the end on a fast machine: both must end the same).
   const cli::Result first = cli::runCommand("timeout --preserve-status -s INT 0.4 " + std::string(UBOT_BINARY_DIR) +
-                                            "/tools/ubot reproduce " + grid + " --out " + cut.string());
+                                            "/tools/ubot reproduce " + grid + " --out " + cut.string() +
+                                            " --pool-runs 2");
   // (A SIGINT before the evolution starts or while the verdicts are computed
   // ends the program at once: nothing is lost, since files are written whole.)
   ASSERT_TRUE(first.code == 130 || first.code == 0) << first.out;
-  const cli::Result again = cli::run("reproduce " + grid + " --out " + cut.string() + " --threads 1");
+  // Resumed with its runs pooled otherwise: runs evaluated together or alone
+  // give the same files.
+  const cli::Result again = cli::run("reproduce " + grid + " --out " + cut.string() + " --threads 1 --pool-runs 3");
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_EQ(cli::treeOf(cut), cli::treeOf(whole));
   // Once more: every experiment is complete and nothing changes.

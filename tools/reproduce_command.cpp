@@ -34,6 +34,10 @@ void addReproduceCommand(CLI::App& app, ReproduceArguments& a) {
       ->check(CLI::Range(1L, static_cast<long>(ubot::search::kMaxParticles)));
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it")
       ->check(CLI::Range(1, 1024));
+  c->add_option("--pool-runs", o.pool_runs,
+                "Runs of one experiment evaluated as one batch, in lockstep: fuller SIMD blocks (default 1; "
+                "results do not depend on it)")
+      ->check(CLI::Range(1, 1000));
   c->add_option("--only", o.only,
                 "Run only the experiments whose names match these shell patterns (e.g. 'fig7-worm8-wave-*'); "
                 "claims that need others are left out");
@@ -59,6 +63,7 @@ int runReproduce(const ReproduceArguments& a, const MpiRanks& ranks) {
     std::cerr << "reproduce: " << n << " experiments (" << done << " complete, " << n - done - started
               << " part-way, " << started << " not begun), " << study.totalGenerations() << " run-generations; "
               << study.threads() << " threads";
+    if (study.poolRuns() > 1) std::cerr << ", " << study.poolRuns() << " runs per batch";
     if (ranks.shared()) std::cerr << " on each of " << ranks.ranks() << " ranks (counts and progress: rank 0's runs)";
     std::cerr << " -> " << study.dir() << "\n";
   }

@@ -19,6 +19,7 @@ struct ReproduceOptions {
   std::string out;   // DIR: one folder per experiment, modules/, verdicts.md, verdicts.csv
   GridScale scale;   // runs, generations, particles replacing the grid's (> 0)
   int threads = 0;   // 0: every core
+  int pool_runs = 1; // runs of one experiment evaluated as one batch (docs/experiments.md)
   std::vector<std::string> only;  // run only these experiments (shell patterns); empty: all
   // The runs of this rank when several share the grid (offset ignored: the
   // grid's runs are counted in its order); rank 0 opens first and starts what
@@ -38,6 +39,7 @@ class Reproduction {
   const ReproductionGrid& grid() const { return grid_; }
   const std::string& dir() const { return dir_; }
   int threads() const { return threads_; }
+  int poolRuns() const { return pool_runs_; }
   std::size_t experimentCount() const { return evolutions_.size(); }
   const Evolution& experiment(std::size_t i) const { return *evolutions_.at(i); }
   std::string experimentDir(std::size_t i) const;
@@ -54,6 +56,7 @@ class Reproduction {
   ReproductionGrid grid_;
   std::string dir_;
   int threads_ = 1;
+  int pool_runs_ = 1;
   std::vector<std::unique_ptr<Evolution>> evolutions_;
 };
 
