@@ -42,6 +42,12 @@ def test_evolve_writes_the_files_of_ubot_evolve(tiny):
         assert py[name] == cli[name], name
 
 
+def test_pooled_runs_write_the_same_files(tiny, tmp_path):
+    base, _ = tiny
+    ubot.evolve(out=tmp_path / "pooled", threads=2, concurrent_runs=2, pool_runs=2, **TINY)
+    assert files(tmp_path / "pooled") == files(base / "py")
+
+
 def test_evolve_returns_what_read_experiment_reads(tiny):
     base, summary = tiny
     again = ubot.read_experiment(base / "cli")
