@@ -82,7 +82,7 @@ void bindExperiments(py::module_& m) {
       "the same files in `out` and the same bits; or continues the one in `resume` (options given again must\n"
       "agree with it). Options left None take the command line's defaults:\n  " + defaultsText() + ";\n"
       "  controller: the robot's; k, radius, novelty_generations: the algorithm's; seconds: the module file's;\n"
-      "  module_file: the default one; threads: every core; concurrent_runs: as many as threads; pool_runs: 1.\n"
+      "  module_file: the default one; threads: every core; pool_runs and concurrent_runs: as ubot evolve's.\n"
       "The GIL is released; Ctrl-C stops after the generations in progress, everything saved, and raises\n"
       "KeyboardInterrupt. Returns read_experiment(dir, top).";
   m.def(

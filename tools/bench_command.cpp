@@ -53,8 +53,8 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   b->add_option("--generations", o.generations, "With --evolve: generations per run (1 .. 1000000)")
       ->capture_default_str();
   b->add_option("--concurrent-runs", o.concurrent_runs,
-                "With --evolve: runs evolved at once (default: as many as threads; 1: one run's batch on every thread)");
-  b->add_option("--pool-runs", o.pool_runs, "With --evolve: of those, runs evaluated as one batch (default 1)");
+                "With --evolve: runs evolved at once (default: as ubot evolve's; 1: one run's batch on every thread)");
+  b->add_option("--pool-runs", o.pool_runs, "With --evolve: of those, runs evaluated as one batch (default: as ubot evolve's)");
 }
 
 namespace {

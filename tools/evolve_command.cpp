@@ -52,11 +52,12 @@ void addEvolveCommand(CLI::App& app, EvolveArguments& a) {
   c->add_option("--resume", o.resume, "Continue the experiment in this directory (other options must agree or be left out)");
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it");
   c->add_option("--concurrent-runs", o.concurrent_runs,
-                "Runs evolved at once, each evaluating its swarm as one batch (default: as many as threads; "
-                "1: one run at a time, its batch spread over the threads)");
+                "Runs evolved at once (default: threads x --pool-runs; 1: one run at a time, its batch spread "
+                "over the threads)");
   c->add_option("--pool-runs", o.pool_runs,
-                "Of the runs evolved at once, how many evaluate their swarms as one batch: fuller SIMD blocks "
-                "(default 1; results do not depend on it)");
+                "Of the runs evolved at once, how many evaluate their swarms as one batch (default: the fewest "
+                "whose swarms fill whole SIMD blocks, up to 8; then threads x that many runs at once); results "
+                "do not depend on it");
 }
 
 namespace {

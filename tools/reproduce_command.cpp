@@ -35,8 +35,8 @@ void addReproduceCommand(CLI::App& app, ReproduceArguments& a) {
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it")
       ->check(CLI::Range(1, 1024));
   c->add_option("--pool-runs", o.pool_runs,
-                "Runs of one experiment evaluated as one batch, in lockstep: fuller SIMD blocks (default 1; "
-                "results do not depend on it)")
+                "Runs of one experiment evaluated as one batch, in lockstep (default: the fewest whose swarms "
+                "fill whole SIMD blocks, up to 8); results do not depend on it")
       ->check(CLI::Range(1, 1000));
   c->add_option("--only", o.only,
                 "Run only the experiments whose names match these shell patterns (e.g. 'fig7-worm8-wave-*'); "

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "engine/batch_state.hpp"
 #include "ubot/oracle_problem.hpp"
 
 namespace ubot {
@@ -31,19 +32,30 @@ void checkParallelism(const EvolveOptions& o) {
 
 }  // namespace
 
+std::size_t fullBlockPool(long particles, long runs) {
+  const long width = engine::BatchState::kLanesPerBlock;
+  for (long p = 1; p <= std::min(8L, runs); ++p)
+    if (p * particles % width == 0) return static_cast<std::size_t>(p);
+  return 1;
+}
+
 Evolution::Evolution(const EvolveOptions& options, search::RunShare share) {
   checkParallelism(options);
   resuming_ = !options.resume.empty();
   if (!resuming_ && share.rank != 0) throw std::logic_error("only rank 0 starts an experiment");
   experiment_ = resuming_ ? experimentToResume(options) : experimentToStart(options);
   threads_ = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // As many runs at once as threads by default: each run's batch then keeps
-  // to its own thread, with no per-step join across threads (docs/experiments.md,
-  // "Parallelism"). Idle threads still help the runs that are left.
+  // By default a pool of runs whose swarms fill whole blocks per thread: each
+  // pool's batch then keeps mostly to its own thread, with no per-step join
+  // across threads and no padding lane (docs/experiments.md, "Parallelism").
+  // Idle threads still help the pools that are left.
+  const std::size_t runs = experiment_.plan.runs;
+  const std::size_t pool = options.pool_runs > 0 ? static_cast<std::size_t>(options.pool_runs)
+                                                 : fullBlockPool(experiment_.options.particles, static_cast<long>(runs));
   concurrent_ = std::min<std::size_t>(options.concurrent_runs > 0 ? static_cast<std::size_t>(options.concurrent_runs)
-                                                                  : static_cast<std::size_t>(threads_),
-                                      experiment_.plan.runs);
-  pool_ = std::min<std::size_t>(options.pool_runs > 0 ? static_cast<std::size_t>(options.pool_runs) : 1, concurrent_);
+                                                                  : static_cast<std::size_t>(threads_) * pool,
+                                      runs);
+  pool_ = std::min(pool, concurrent_);
   const FitnessOracle& oracle = *experiment_.oracle;
   const int behaviour = experiment_.behaviour;
   runner_ = std::make_unique<search::ExperimentRunner>(

@@ -13,6 +13,11 @@
 
 namespace ubot {
 
+// The default of --pool-runs: the fewest runs whose swarms of `particles`
+// fill whole SIMD blocks (20 particles in blocks of 8: 2 runs, 40 robots),
+// at most 8 and at most `runs`; 1 if none does.
+std::size_t fullBlockPool(long particles, long runs);
+
 class Evolution {
  public:
   // Resolves the options and opens the experiment: a new one in options.out

@@ -26,10 +26,9 @@ Reproduction::Reproduction(const ReproduceOptions& options) {
   dir_ = fs::absolute(options.out).lexically_normal().string();
   threads_ = options.threads > 0 ? options.threads
                                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (options.pool_runs < 1 || options.pool_runs > static_cast<int>(search::kMaxRuns))
+  if (options.pool_runs < 0 || options.pool_runs > static_cast<int>(search::kMaxRuns))
     throw InputError("--pool-runs " + std::to_string(options.pool_runs) + ": allowed 1 .. " +
                      std::to_string(search::kMaxRuns));
-  pool_runs_ = options.pool_runs;
   std::error_code ec;
   fs::create_directories(fs::path(dir_) / "modules", ec);
   if (ec) throw search::WriteError(dir_ + "/modules: cannot create: " + ec.message());
@@ -61,6 +60,13 @@ Reproduction::Reproduction(const ReproduceOptions& options) {
       throw InputError("experiment '" + e.name + "' (" + folder + "): " + err.what());
     }
   }
+  // The default pool fills whole blocks with the first experiment's swarm.
+  pool_runs_ = options.pool_runs;
+  if (pool_runs_ == 0 && !evolutions_.empty()) {
+    const Experiment& first = evolutions_.front()->experiment();
+    pool_runs_ = static_cast<int>(fullBlockPool(first.options.particles, static_cast<long>(first.plan.runs)));
+  }
+  pool_runs_ = std::max(1, pool_runs_);
 }
 
 Reproduction::~Reproduction() = default;
@@ -89,10 +95,8 @@ void Reproduction::evolve(const search::PoolHooks& hooks) {
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads_));
   std::vector<search::ExperimentRunner*> runners;
   for (auto& e : evolutions_) runners.push_back(&e->runner());
-  // One worker per thread, or per pool_runs threads when runs are pooled:
-  // a pooled batch spreads its blocks over the threads itself.
-  const int workers = (threads_ + pool_runs_ - 1) / pool_runs_;
-  search::evolveTogether(runners, static_cast<std::size_t>(workers), hooks, static_cast<std::size_t>(pool_runs_));
+  // One worker per thread, each evolving a pool of runs as one batch.
+  search::evolveTogether(runners, static_cast<std::size_t>(threads_), hooks, static_cast<std::size_t>(pool_runs_));
 }
 
 }  // namespace ubot

@@ -19,7 +19,7 @@ struct ReproduceOptions {
   std::string out;   // DIR: one folder per experiment, modules/, verdicts.md, verdicts.csv
   GridScale scale;   // runs, generations, particles replacing the grid's (> 0)
   int threads = 0;   // 0: every core
-  int pool_runs = 1; // runs of one experiment evaluated as one batch (docs/experiments.md)
+  int pool_runs = 0; // runs of one experiment evaluated as one batch; 0: ubot::fullBlockPool
   std::vector<std::string> only;  // run only these experiments (shell patterns); empty: all
   // The runs of this rank when several share the grid (offset ignored: the
   // grid's runs are counted in its order); rank 0 opens first and starts what
