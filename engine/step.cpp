@@ -58,10 +58,10 @@ void gather(const Model& m, const BatchState& s, int first, int count, BlockWork
 
 // A masked store: a full block writes its kept lanes in one instruction; the
 // last, short block lane by lane (its row may end before the register does).
-void storeRow(Soa& a, int row, int first, const bool keep[], const Mask& keep_mask, bool full, const Lanes& x) {
+void storeRow(Soa& a, int row, int first, const Mask& keep, bool full, const Lanes& x) {
   double* p = a.row(row) + first;
   if (full) {
-    stdx::where(keep_mask, x).copy_to(p, stdx::element_aligned);
+    stdx::where(keep, x).copy_to(p, stdx::element_aligned);
     return;
   }
   for (int l = 0; l < kLaneWidth; ++l)
@@ -72,7 +72,7 @@ void scatter(const Model& m, const BlockWorkspace& w, int first, int count, cons
   Mask keep_mask(false);
   for (int l = 0; l < kLaneWidth; ++l) keep_mask[l] = keep[l];
   const bool full = count == kLaneWidth;
-  const auto store = [&](Soa& a, int row, const Lanes& x) { storeRow(a, row, first, keep, keep_mask, full, x); };
+  const auto store = [&](Soa& a, int row, const Lanes& x) { storeRow(a, row, first, keep_mask, full, x); };
   for (int k = 0; k < 3; ++k) {
     store(s.root_p, k, w.root_p.e[k]);
     store(s.root_w, k, w.root_twist.e[k]);

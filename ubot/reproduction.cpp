@@ -26,9 +26,6 @@ Reproduction::Reproduction(const ReproduceOptions& options) {
   dir_ = fs::absolute(options.out).lexically_normal().string();
   threads_ = options.threads > 0 ? options.threads
                                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (options.pool_runs < 0 || options.pool_runs > static_cast<int>(search::kMaxRuns))
-    throw InputError("--pool-runs " + std::to_string(options.pool_runs) + ": allowed 1 .. " +
-                     std::to_string(search::kMaxRuns));
   std::error_code ec;
   fs::create_directories(fs::path(dir_) / "modules", ec);
   if (ec) throw search::WriteError(dir_ + "/modules: cannot create: " + ec.message());
@@ -42,6 +39,7 @@ Reproduction::Reproduction(const ReproduceOptions& options) {
 
   for (const GridExperiment& e : grid_.experiments) {
     EvolveOptions o = e.options;
+    o.pool_runs = options.pool_runs;  // checked, and its default found, by Evolution
     if (!e.module_variant.empty()) o.module_file = moduleVariantPath(dir_, e.module_variant);
     const std::string folder = (fs::path(dir_) / e.name).string();
     if (fs::exists(fs::path(folder) / "experiment.json")) {
@@ -60,13 +58,8 @@ Reproduction::Reproduction(const ReproduceOptions& options) {
       throw InputError("experiment '" + e.name + "' (" + folder + "): " + err.what());
     }
   }
-  // The default pool fills whole blocks with the first experiment's swarm.
-  pool_runs_ = options.pool_runs;
-  if (pool_runs_ == 0 && !evolutions_.empty()) {
-    const Experiment& first = evolutions_.front()->experiment();
-    pool_runs_ = static_cast<int>(fullBlockPool(first.options.particles, static_cast<long>(first.plan.runs)));
-  }
-  pool_runs_ = std::max(1, pool_runs_);
+  // The pool of the first experiment (by default the one that fills whole blocks with its swarm).
+  if (!evolutions_.empty()) pool_runs_ = static_cast<int>(evolutions_.front()->pooledRuns());
 }
 
 Reproduction::~Reproduction() = default;
