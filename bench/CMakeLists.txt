@@ -1,8 +1,9 @@
 # `ubot bench` (the episodes in our engine and the peers) and the Google
 # Benchmarks (docs/performance.md); the cross-check against Bullet
 # (validation/, docs/validation.md).
-add_library(ubot_bench_core bench_case.cpp bench_ours.cpp bench_evolve.cpp)
-target_link_libraries(ubot_bench_core PUBLIC ubot_robots PRIVATE TBB::tbb)
+add_library(ubot_bench_core bench_case.cpp bench_ours.cpp bench_evolve.cpp bench_fidelity.cpp
+                            validation/crosscheck_stats.cpp)
+target_link_libraries(ubot_bench_core PUBLIC ubot_robots nlohmann_json::nlohmann_json PRIVATE TBB::tbb)
 
 add_subdirectory(peers)
 add_subdirectory(validation)

@@ -34,7 +34,7 @@ EvolveBench runEvolveBench(const EvolveBenchCase& c) {
   EvolveBench b;
   const long particles = c.options.particles;
   b.episodes = c.options.runs * c.options.generations * particles;
-  const long width = engine::BatchState::kLanesPerBlock;
+  const long width = engine::BatchState::blockWidth(engine::Precision::Double);
   for (const int threads : c.threads) {
     const ScratchDir dir;
     ubot::EvolveOptions o = c.options;
@@ -70,7 +70,7 @@ std::string evolveBenchText(const EvolveBenchCase& c, const EvolveBench& b) {
     s << line;
   }
   std::snprintf(line, sizeof line, "(lanes/episode: SIMD lanes stepped per episode, in whole blocks of %d)\n",
-                engine::BatchState::kLanesPerBlock);
+                engine::BatchState::blockWidth(engine::Precision::Double));
   s << line;
   return s.str();
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bench_case.hpp"
+#include "engine/batch_state.hpp"
 #include "engine/robot_kinematics.hpp"
 #include "ubot/episode.hpp"
 
@@ -18,8 +19,11 @@ ubot::EpisodeSettings episodeSettings(const BenchCase& c) { return {c.seconds, c
 EngineResult runOurs(const BenchCase& c) {
   EngineResult out;
   out.engine = "ours";
-  out.settings = "penalty ground contacts (implicit), velocity-level box-box contacts, implicit joint limits "
-                 "(docs/engine.md)";
+  const engine::Precision p = c.robot.model.options.precision;
+  out.settings = std::string(p == engine::Precision::Float ? "float" : "double") + " lanes (" +
+                 std::to_string(engine::BatchState::blockWidth(p)) +
+                 " robots per block), penalty ground contacts (implicit), velocity-level box-box contacts, "
+                 "implicit joint limits (docs/engine.md)";
   out.robot_steps = c.steps() * c.batch;
   std::vector<ubot::EpisodeResult> runs;
   out.wall = timeRepetitions(c.repetitions, {}, [&](int) {

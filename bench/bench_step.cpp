@@ -1,6 +1,7 @@
 // The whole step, engine::step on a batch (with the controller's targets set
 // each step, as in an episode): worm-4/8/16 at batch 1, 8, 20, 64 and 256 on
-// one thread, and worm-8 on two. BM_ControllerTargets is the targets alone.
+// one thread, and worm-8 on two; BM_StepFloat the same with float lanes.
+// BM_ControllerTargets is the targets alone.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -15,14 +16,15 @@ double contactSum(const engine::BatchState& s) {
   return std::accumulate(s.contact_points.begin(), s.contact_points.end(), 0.0);
 }
 
-void BM_Step(benchmark::State& st) {
+void stepIn(benchmark::State& st, engine::Precision precision) {
   const int modules = static_cast<int>(st.range(0)), batch = static_cast<int>(st.range(1));
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, st.range(2));
-  const ubot::Robot& r = bench::worm(modules);
+  ubot::Robot r = bench::worm(modules);
+  r.model.options.precision = precision;
   const std::vector<double> genes = bench::wormGenes(r, batch);
   engine::BatchState s = bench::warmBatch(r, genes, batch, bench::kWarmSeconds);
   const double contacts0 = contactSum(s);
-  const engine::BlockWorkspace::PassCounts p0 = engine::passCounts(s);
+  const engine::PassCounts p0 = engine::passCounts(s);
   for (auto _ : st) {
     bench::setTargets(r, genes, s);
     engine::step(r.model, s);
@@ -31,7 +33,7 @@ void BM_Step(benchmark::State& st) {
   st.counters["robot_steps/s"] = benchmark::Counter(robot_steps, benchmark::Counter::kIsRate);
   st.counters["contacts"] = (contactSum(s) - contacts0) / robot_steps;  // per robot-step
   // Per block-step: articulated-body passes, and the corrective ones by reason.
-  const engine::BlockWorkspace::PassCounts p1 = engine::passCounts(s);
+  const engine::PassCounts p1 = engine::passCounts(s);
   const double block_steps = static_cast<double>(p1.steps - p0.steps);
   st.counters["passes"] = (p1.passes - p0.passes) / block_steps;
   st.counters["slips"] = (p1.slips - p0.slips) / block_steps;
@@ -39,6 +41,9 @@ void BM_Step(benchmark::State& st) {
   st.counters["pushes"] = (p1.pushes - p0.pushes) / block_steps;
   st.counters["lanes_needing"] = (p1.lanes_needing - p0.lanes_needing) / block_steps;
 }
+
+void BM_Step(benchmark::State& st) { stepIn(st, engine::Precision::Double); }
+void BM_StepFloat(benchmark::State& st) { stepIn(st, engine::Precision::Float); }
 BENCHMARK(BM_Step)
     ->ArgsProduct({{4, 8, 16}, {1, 8, 20, 64, 256}, {1}})
     ->Args({8, 20, 2})
@@ -46,6 +51,13 @@ BENCHMARK(BM_Step)
     ->Args({8, 256, 2})
     ->ArgNames({"worm", "batch", "threads"})
     ->UseRealTime()  // wall time: the 2-thread cases work on more than the calling thread
+    ->Unit(benchmark::kMicrosecond);
+// Float lanes: twice the robots per block.
+BENCHMARK(BM_StepFloat)
+    ->ArgsProduct({{4, 8, 16}, {16, 32, 64, 256}, {1}})
+    ->Args({8, 32, 2})
+    ->ArgNames({"worm", "batch", "threads"})
+    ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ControllerTargets(benchmark::State& st) {

@@ -1,4 +1,5 @@
 # The generic batched multibody engine: knows nothing about UBot.
+set(UBOT_BLOCK_SOURCES block_dynamics.cpp block_contacts.cpp block_step.cpp)
 add_library(ubot_engine
   model_builder.cpp
   batch_state.cpp
@@ -9,13 +10,20 @@ add_library(ubot_engine
   robot_kinematics.cpp
   box_box.cpp
   block_workspace.cpp
-  block_dynamics.cpp
-  block_contacts.cpp
   self_contacts.cpp
   step.cpp
+  ${UBOT_BLOCK_SOURCES}
 )
 target_include_directories(ubot_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ubot_engine PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
+# The block code once more with float lanes (lanes.hpp): the same sources,
+# their names in inline namespaces of their own.
+add_library(ubot_engine_float_blocks OBJECT ${UBOT_BLOCK_SOURCES})
+target_compile_definitions(ubot_engine_float_blocks PRIVATE UBOT_FLOAT_LANES)
+target_include_directories(ubot_engine_float_blocks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ubot_engine_float_blocks PRIVATE Eigen3::Eigen)
+target_compile_options(ubot_engine_float_blocks PRIVATE -ffp-contract=off)
+target_sources(ubot_engine PRIVATE $<TARGET_OBJECTS:ubot_engine_float_blocks>)
 # No fused multiply-add contraction, so the bits of a step do not depend on
 # where the compiler chooses to fuse (which follows -march and its inlining).
 # PUBLIC: the engine's headers define inline functions (the algebra) that

@@ -43,10 +43,13 @@ V6<T> solveSpd(const M6<T>& A, const V6<T>& b) {
 }
 
 template void choleskyFactor(const M6<double>&, M6<double>&);
-template void choleskyFactor(const M6<lanes::Lanes>&, M6<lanes::Lanes>&);
+template void choleskyFactor(const M6<lanes::LanesD>&, M6<lanes::LanesD>&);
+template void choleskyFactor(const M6<lanes::LanesF>&, M6<lanes::LanesF>&);
 template V6<double> choleskySolve(const M6<double>&, const V6<double>&);
-template V6<lanes::Lanes> choleskySolve(const M6<lanes::Lanes>&, const V6<lanes::Lanes>&);
+template V6<lanes::LanesD> choleskySolve(const M6<lanes::LanesD>&, const V6<lanes::LanesD>&);
+template V6<lanes::LanesF> choleskySolve(const M6<lanes::LanesF>&, const V6<lanes::LanesF>&);
 template V6<double> solveSpd(const M6<double>&, const V6<double>&);
-template V6<lanes::Lanes> solveSpd(const M6<lanes::Lanes>&, const V6<lanes::Lanes>&);
+template V6<lanes::LanesD> solveSpd(const M6<lanes::LanesD>&, const V6<lanes::LanesD>&);
+template V6<lanes::LanesF> solveSpd(const M6<lanes::LanesF>&, const V6<lanes::LanesF>&);
 
 }  // namespace engine::algebra

@@ -245,7 +245,7 @@ inline Mat6 toEigen(const M6<double>& a) {
 
 namespace engine::lanes {
 
-// The algebra on Lanes, by the names the block code uses.
+// The algebra on this build's Lanes, by the names the block code uses.
 using algebra::ang;
 using algebra::cross;
 using algebra::crossForce;
@@ -260,6 +260,11 @@ using algebra::setZero;
 using algebra::solveSpd;
 using algebra::spatial;
 using algebra::squaredNorm;
+#ifdef UBOT_FLOAT_LANES
+inline namespace f32 {
+#else
+inline namespace f64 {
+#endif
 using V3 = algebra::V3<Lanes>;
 using M3 = algebra::M3<Lanes>;
 using V6 = algebra::V6<Lanes>;
@@ -282,5 +287,6 @@ inline Vec6 lane(const V6& a, int l) {
   for (int i = 0; i < 6; ++i) r[i] = a.e[i][l];
   return r;
 }
+}  // namespace f32 / f64
 
 }  // namespace engine::lanes

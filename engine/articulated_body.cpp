@@ -76,10 +76,13 @@ void articulatedBodyForward(const Model& m, TreeData<T>& t) {
 }
 
 template void articulatedInertias(const Model&, TreeData<double>&);
-template void articulatedInertias(const Model&, TreeData<lanes::Lanes>&);
+template void articulatedInertias(const Model&, TreeData<lanes::LanesD>&);
+template void articulatedInertias(const Model&, TreeData<lanes::LanesF>&);
 template void articulatedForces(const Model&, TreeData<double>&);
-template void articulatedForces(const Model&, TreeData<lanes::Lanes>&);
+template void articulatedForces(const Model&, TreeData<lanes::LanesD>&);
+template void articulatedForces(const Model&, TreeData<lanes::LanesF>&);
 template void articulatedBodyForward(const Model&, TreeData<double>&);
-template void articulatedBodyForward(const Model&, TreeData<lanes::Lanes>&);
+template void articulatedBodyForward(const Model&, TreeData<lanes::LanesD>&);
+template void articulatedBodyForward(const Model&, TreeData<lanes::LanesF>&);
 
 }  // namespace engine

@@ -9,12 +9,17 @@ BatchState::BatchState(const Model& m, int n)
       qd(m.numJoints(), n), target(m.numJoints(), n), torque(m.numJoints(), n),
       anchor(3 * m.numGroundPoints(), n), ground_mode(m.numGroundPoints(), n),
       ground_force(m.numGroundPoints(), n), momentum(6, n), momentum_valid(1, n), failed(n, 0),
-      failed_step(n, -1), contact_points(n, 0.0) {
+      failed_step(n, -1), contact_points(n, 0.0), precision(m.options.precision) {
   if (n < 1) throw std::invalid_argument("batch: needs at least one lane");
   for (int l = 0; l < n; ++l) root_quat(0, l) = 1.0;
-  const int blocks = (n + kLanesPerBlock - 1) / kLanesPerBlock;
-  scratch.reserve(blocks);
-  for (int b = 0; b < blocks; ++b) scratch.emplace_back(m);
+  const int width = blockWidth(), blocks = (n + width - 1) / width;
+  if (precision == Precision::Float) {
+    scratch_float.reserve(blocks);
+    for (int b = 0; b < blocks; ++b) scratch_float.emplace_back(m);
+  } else {
+    scratch.reserve(blocks);
+    for (int b = 0; b < blocks; ++b) scratch.emplace_back(m);
+  }
 }
 
 template <class T>
@@ -32,7 +37,8 @@ void BatchState::read(int first, int count, TreeState<T>& x) const {
 }
 
 template void BatchState::read(int, int, TreeState<double>&) const;
-template void BatchState::read(int, int, TreeState<lanes::Lanes>&) const;
+template void BatchState::read(int, int, TreeState<lanes::LanesD>&) const;
+template void BatchState::read(int, int, TreeState<lanes::LanesF>&) const;
 
 RobotState BatchState::get(const Model& m, int l) const {
   TreeState<double> x(m);
@@ -69,17 +75,18 @@ void BatchState::set(const Model& m, int l, const RobotState& s) {
   contact_points[l] = 0.0;
 }
 
-BlockWorkspace::PassCounts passCounts(const BatchState& s) {
-  BlockWorkspace::PassCounts sum;
-  for (const BlockWorkspace& w : s.scratch) {
-    const BlockWorkspace::PassCounts& c = w.pass_counts;
+PassCounts passCounts(const BatchState& s) {
+  PassCounts sum;
+  auto add = [&](const PassCounts& c) {
     sum.steps += c.steps;
     sum.passes += c.passes;
     sum.slips += c.slips;
     sum.limits += c.limits;
     sum.pushes += c.pushes;
     sum.lanes_needing += c.lanes_needing;
-  }
+  };
+  for (const auto& w : s.scratch) add(w.pass_counts);
+  for (const auto& w : s.scratch_float) add(w.pass_counts);
   return sum;
 }
 

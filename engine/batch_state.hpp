@@ -35,7 +35,7 @@ class Soa {
       if (count == static_cast<int>(T::size())) {
         x.copy_from(p, lanes::stdx::element_aligned);
       } else {
-        for (int l = 0; l < static_cast<int>(T::size()); ++l) x[l] = p[l < count ? l : 0];
+        for (int l = 0; l < static_cast<int>(T::size()); ++l) x[l] = static_cast<typename T::value_type>(p[l < count ? l : 0]);
       }
       return x;
     }
@@ -67,13 +67,19 @@ struct BatchState {
   std::vector<std::uint8_t> failed;
   std::vector<long> failed_step;
   std::vector<double> contact_points;
-  // Scratch for the step, one workspace per block of kLanesPerBlock lanes
-  // (one SIMD lane each; blocks run in parallel); never resized after construction.
-  static constexpr int kLanesPerBlock = lanes::kLaneWidth;
-  std::vector<BlockWorkspace> scratch;
+  // Scratch for the step, one workspace per block of blockWidth() lanes
+  // (one SIMD lane each; blocks run in parallel), in the model's precision:
+  // `scratch` for double, `scratch_float` for float, the other one empty.
+  // Never resized after construction.
+  std::vector<BlockWorkspaceT<lanes::LanesD>> scratch;
+  std::vector<BlockWorkspaceT<lanes::LanesF>> scratch_float;
+  Precision precision;
+  int blocks() const { return static_cast<int>(scratch.size() + scratch_float.size()); }
+  int blockWidth() const { return blockWidth(precision); }
+  static int blockWidth(Precision p) { return p == Precision::Float ? lanes::kFloatWidth : lanes::kDoubleWidth; }
 
   // The generalized state of lanes [first, first + count) (Soa::load): the
-  // one way a lane's state is read, by the step (T = Lanes), by observers
+  // one way a lane's state is read, by the step (T = lanes), by observers
   // and by get (T = double).
   template <class T>
   void read(int first, int count, TreeState<T>& x) const;
@@ -83,6 +89,6 @@ struct BatchState {
 };
 
 // The pass counts of every block of s, summed.
-BlockWorkspace::PassCounts passCounts(const BatchState& s);
+PassCounts passCounts(const BatchState& s);
 
 }  // namespace engine

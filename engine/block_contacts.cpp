@@ -14,7 +14,7 @@ namespace {
 constexpr double kFree = 0, kSliding = 1, kSticking = 2;
 
 V3 tangential(const Vec3& n, const V3& x) { return x - dot(n, x) * broadcast(n); }
-Lanes norm(const V3& a) { return stdx::sqrt(squaredNorm(a)); }
+Lanes norm(const V3& a) { return lanes::sqrt(squaredNorm(a)); }
 
 // C += G P G^T with G = [skew(x); 1] and P = a n n^T + b (1 - n n^T).
 void addPointImplicit(M6& C, const V3& x, const Vec3& n, const Lanes& a, const Lanes& b) {
@@ -53,7 +53,7 @@ PairBodies pairBodies(const BlockWorkspace& w, int l, int a, int b) {
 void addForces(const Model& m, SelfContacts& sc, int l, std::vector<V6>& f_other) {
   for (int i = 0; i < m.numBodies(); ++i) {
     if (!sc.touched[i]) continue;
-    for (int e = 0; e < 6; ++e) f_other[i].e[e][l] += sc.force[i][e];
+    for (int e = 0; e < 6; ++e) f_other[i].e[e][l] += static_cast<Real>(sc.force[i][e]);
     sc.force[i].setZero();
     sc.touched[i] = 0;
   }
@@ -129,7 +129,7 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
                           Lanes(cp.tangent_damping + h * cp.tangent_stiffness) * vt;
       // Sliding: Coulomb against the slip with the last step's normal force
       // (capped by this step's explicit one as the vertex lifts off).
-      const Lanes limit = cp.ground_friction * stdx::min(w.ground_force[slot], fn);
+      const Lanes limit = cp.ground_friction * lanes::min(w.ground_force[slot], fn);
       const Lanes speed = norm(vt);
       const Mask moving = touching && speed > 0.0;
       const V3 ft_slide = select(moving, (-limit / select(moving, speed, Lanes(1.0))) * vt, zero3());
@@ -176,7 +176,7 @@ Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
       // The point's share of the body's spatial acceleration gives the
       // implicit part of its forces.
       const V3 acc = pointVelocity(w.a[i], gp.x);
-      const Lanes fn = onlyWhere(gp.touching, stdx::max(Lanes(0.0), gp.fn - imp_n * dot(n, acc)));
+      const Lanes fn = onlyWhere(gp.touching, lanes::max(Lanes(0.0), gp.fn - imp_n * dot(n, acc)));
       V3 ft = select(gp.sticking, gp.ft - imp_t * tangential(n, acc), gp.ft);
       const Lanes limit = cp.ground_friction * fn;
       const Lanes size = norm(ft);

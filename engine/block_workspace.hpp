@@ -1,6 +1,6 @@
 #pragma once
-// Every intermediate of one block's step: kLaneWidth robots in lockstep, one
-// SIMD lane each. Sized once from the model, so a step never allocates. All
+// Every intermediate of one block's step: a register's worth of robots in
+// lockstep, one SIMD lane each, in double (L = LanesD) or float (LanesF). Sized once from the model, so a step never allocates. All
 // spatial quantities are in each lane's frame L (world-aligned, origin at its
 // root origin; docs/engine.md).
 #include <vector>
@@ -32,42 +32,57 @@ struct SelfContacts {
   std::vector<Vec6> v, a;     // per body, in L: the lane's velocities and accelerations, for the top-up
 };
 
-struct BlockWorkspace : TreeData<lanes::Lanes> {
-  explicit BlockWorkspace(const Model& m);
+// Running counts of a block's steps and of its articulated-body passes, with
+// why each corrective pass ran (a pass can have several reasons) and how many
+// of the block's lanes needed it: what lockstep costs, for the benchmarks.
+struct PassCounts {
+  long steps = 0, passes = 0, slips = 0, limits = 0, pushes = 0, lanes_needing = 0;
+};
+
+template <class L>
+struct BlockWorkspaceT : TreeData<L> {
+  using Mask = typename L::mask_type;
+  using V3 = algebra::V3<L>;
+  using V6 = algebra::V6<L>;
+  static constexpr int kWidth = static_cast<int>(L::size());
+  explicit BlockWorkspaceT(const Model& m);
 
   // Per body: the ground's share of the external force and the rest
   // (gravity and box-box contacts): f_ext = f_other + f_ground.
-  std::vector<lanes::V6> f_ground, f_other;
+  std::vector<V6> f_ground, f_other;
   // Per joint: servo target and given torque (inputs), and the limit
   // switched on by a later pass (+1 upper, -1 lower, 0).
-  std::vector<lanes::Lanes> target, torque_input, limit_force;
+  std::vector<L> target, torque_input, limit_force;
   // Per box vertex: the persistent contact state (anchor in W, mode 0 free /
   // 1 sliding / 2 sticking, last normal force) and this step's contact.
   struct GroundPoint {
-    lanes::Mask touching, sticking, must_slide;
-    lanes::V3 x, on_plane, anchor, ft;  // point in L; projection, anchor in W; explicit friction
-    lanes::Lanes fn;                    // explicit normal force
+    Mask touching, sticking, must_slide;
+    V3 x, on_plane, anchor, ft;  // point in L; projection, anchor in W; explicit friction
+    L fn;                       // explicit normal force
   };
-  std::vector<lanes::V3> anchor;
-  std::vector<lanes::Lanes> ground_mode, ground_force;
+  std::vector<V3> anchor;
+  std::vector<L> ground_mode, ground_force;
   std::vector<GroundPoint> ground_points;
   // Per body: 1 when one of its vertices was found beyond the friction cone
   // by the last blockFinishGroundContacts without commit, in any lane.
   std::vector<unsigned char> slipped;
-  std::vector<lanes::V3> box_centre;  // per box, in L
+  std::vector<V3> box_centre;  // per box, in L
   // The momentum the integrator conserves, about W's origin.
-  lanes::V6 momentum;
-  lanes::Mask momentum_valid;
+  V6 momentum;
+  Mask momentum_valid;
   // Per lane: its box-box contacts, and how many points they had.
   std::vector<SelfContacts> self_contacts;
-  int contacts[lanes::kLaneWidth] = {};
-  // Running counts of the block's steps and of its articulated-body passes,
-  // with why each corrective pass ran (a pass can have several reasons) and
-  // how many of the block's lanes needed it: what lockstep costs, for the
-  // benchmarks.
-  struct PassCounts {
-    long steps = 0, passes = 0, slips = 0, limits = 0, pushes = 0, lanes_needing = 0;
-  } pass_counts;
+  int contacts[kWidth] = {};
+  PassCounts pass_counts;
 };
+
+#ifdef UBOT_FLOAT_LANES
+inline namespace f32 {
+#else
+inline namespace f64 {
+#endif
+// This build's block workspace.
+using BlockWorkspace = BlockWorkspaceT<lanes::Lanes>;
+}  // namespace f32 / f64
 
 }  // namespace engine

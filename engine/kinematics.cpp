@@ -176,7 +176,8 @@ RobotState robotState(const TreeState<double>& x) {
   template V6<T> externalForceW(const Model&, const TreeData<T>&);                       \
   template void conserveMomentum(const Model&, TreeData<T>&, const V6<T>&);
 UBOT_TREE_KINEMATICS(double)
-UBOT_TREE_KINEMATICS(lanes::Lanes)
+UBOT_TREE_KINEMATICS(lanes::LanesD)
+UBOT_TREE_KINEMATICS(lanes::LanesF)
 #undef UBOT_TREE_KINEMATICS
 
 }  // namespace engine

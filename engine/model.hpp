@@ -35,6 +35,11 @@ struct ContactParams {
   double self_friction = 0.6;         // Coulomb mu, box-box inside the robot
 };
 
+// The arithmetic of the batched step: double lanes, or twice as many float
+// lanes per register (docs/engine.md, "Precision"). The model's constants,
+// the batch state between steps and the one-robot code stay double.
+enum class Precision { Double, Float };
+
 struct Options {
   double dt = 1e-3;                          // s
   Vec3 gravity = Vec3(0, 0, -9.81);          // m/s^2
@@ -47,6 +52,7 @@ struct Options {
   double limit_damping = 1.0e4;              // N m s / rad, joint-limit damper (implicit); damping/stiffness
                                              // is the time constant at which a violation is pushed back
   double max_speed = 200.0;                  // m/s or rad/s; beyond it a lane is marked failed
+  Precision precision = Precision::Double;
 };
 
 // A collision box fixed to a body.

@@ -18,7 +18,7 @@ target_compile_definitions(ubot_python PRIVATE UBOT_VERSION="${PROJECT_VERSION}"
 
 # A shared object can only take in position-independent code. Without
 # semantic interposition the compiler inlines as it does for the executables.
-set_target_properties(ubot_engine ubot_search ubot_robots PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(ubot_engine ubot_engine_float_blocks ubot_search ubot_robots PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   foreach(library ubot_engine ubot_search ubot_robots)
     target_compile_options(${library} PRIVATE -fno-semantic-interposition)

@@ -34,8 +34,7 @@ TEST(Servo, TorqueSpeedEnvelope) {
 
 // A fixed-base rotor: one body turning about the vertical axis (gravity exerts
 // no torque), inertia I about the axis, driven by the spec's servo.
-Model rotor(double I, double q_min = -kHalfPi, double q_max = kHalfPi, ServoParams servo = specServo()) {
-  Options o;
+Model rotor(Options o, double I, double q_min = -kHalfPi, double q_max = kHalfPi, ServoParams servo = specServo()) {
   o.fixed_base = true;
   o.ground = false;
   ModelBuilder b;
@@ -47,9 +46,12 @@ Model rotor(double I, double q_min = -kHalfPi, double q_max = kHalfPi, ServoPara
   return b.build();
 }
 
-TEST(Servo, StepResponseMatchesAnIndependentIntegration) {
+class ServoStep : public BothPrecisions {};
+class JointLimit : public BothPrecisions {};
+
+TEST_P(ServoStep, MatchesAnIndependentIntegration) {
   const double I = 2e-3, target = 0.5;
-  const Model m = rotor(I);
+  const Model m = rotor(options(), I);
   Sim sim(m, restState(m));
   // Reference: I qdd = servoTorque(q, qd), RK4 with 100 substeps per ms.
   double q = 0, qd = 0, worst = 0, peak_speed = 0;
@@ -73,14 +75,14 @@ TEST(Servo, StepResponseMatchesAnIndependentIntegration) {
   std::printf("servo step 0 -> 0.5 rad: max |engine - RK4| = %.3g rad, peak speed %.4f rad/s\n", worst, peak_speed);
   EXPECT_LT(worst, 5e-3);                        // first order in dt = 1 ms
   EXPECT_NEAR(sim.s.q(0, 0), target, 1e-6);      // settled on the target
-  EXPECT_LE(peak_speed, 6.0 + 1e-9);             // never beyond the no-load speed
+  EXPECT_LE(peak_speed, 6.0 + tol(1e-9, 2 * 6.0 * kFloatEps));  // never beyond the no-load speed (float: 2 ulps)
   EXPECT_GT(peak_speed, 5.0);                    // ...but the motor does reach near it
 }
 
 // The servo pushes into the upper limit with its full stall torque, plus an
 // outside load of the same size, after arriving at the motor's top speed.
-double worstViolation(double I) {
-  const Model m = rotor(I);
+double worstViolation(const Options& o, double I) {
+  const Model m = rotor(o, I);
   RobotState x0 = restState(m);
   x0.q[0] = 1.2;
   x0.qd[0] = 6.0;
@@ -95,16 +97,16 @@ double worstViolation(double I) {
   return worst;
 }
 
-TEST(JointLimit, ViolationStaysUnderOneDegree) {
+TEST_P(JointLimit, ViolationStaysUnderOneDegree) {
   for (double I : {1e-3, 1e-2, 1.0}) {
-    const double v = worstViolation(I);
+    const double v = worstViolation(options(), I);
     std::printf("joint limit, inertia %.0e kg m^2: worst violation %.4f deg\n", I, v * 180 / std::numbers::pi);
     EXPECT_LT(v, std::numbers::pi / 180) << "inertia " << I;
   }
 }
 
-TEST(JointLimit, HoldsBothWaysAndReleases) {
-  const Model m = rotor(1e-3, -0.3, 0.4);
+TEST_P(JointLimit, HoldsBothWaysAndReleases) {
+  const Model m = rotor(options(), 1e-3, -0.3, 0.4);
   Sim sim(m, restState(m));
   for (int k = 0; k < 500; ++k) {
     sim.s.torque(0, 0) = -3.0;
@@ -118,5 +120,8 @@ TEST(JointLimit, HoldsBothWaysAndReleases) {
   }
   EXPECT_NEAR(sim.s.q(0, 0), 0.1, 1e-4);  // the limit lets go: no stickiness
 }
+
+UBOT_IN_BOTH_PRECISIONS(ServoStep);
+UBOT_IN_BOTH_PRECISIONS(JointLimit);
 
 }  // namespace

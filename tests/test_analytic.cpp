@@ -1,5 +1,5 @@
 // Closed-form answers: free fall, a pendulum's period, a double pendulum's
-// energy, momentum in free flight.
+// energy, momentum in free flight; each in double and in float lanes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,8 +12,13 @@ using namespace testing_models;
 
 namespace {
 
-TEST(FreeFall, MatchesSemiImplicitEulerAndTheParabola) {
-  Options o;
+class FreeFall : public BothPrecisions {};
+class Pendulum : public BothPrecisions {};
+class DoublePendulum : public BothPrecisions {};
+class FreeFlight : public BothPrecisions {};
+
+TEST_P(FreeFall, MatchesSemiImplicitEulerAndTheParabola) {
+  Options o = options();
   o.ground = false;
   const Model m = freeBox(o);
   RobotState x0 = restState(m);
@@ -27,18 +32,24 @@ TEST(FreeFall, MatchesSemiImplicitEulerAndTheParabola) {
   const RobotState x = sim.state();
   const double t = n * h;
   // Symplectic Euler's (positions first) exact discrete answer, and the
-  // parabola within h g t / 2.
-  EXPECT_NEAR(x.p.z(), 1.0 - g * h * h * n * (n - 1) / 2.0, 1e-12);
-  EXPECT_NEAR(x.p.z(), 1.0 - 0.5 * g * t * t, 0.5 * g * h * t + 1e-12);
-  EXPECT_NEAR(x.p.x(), t, 1e-12);
-  EXPECT_NEAR(x.v.z(), -g * t, 1e-12);
-  // Torque-free symmetric top (a cube): the angular velocity is constant.
-  EXPECT_LT((x.w - Vec3(1, 2, 3)).norm(), 1e-9);
+  // parabola within h g t / 2. Float rounds each step's state: at most n
+  // roundings of the largest value (|p| <= 1 m, |v| <= 10 m/s, |w| < 4 rad/s).
+  const double p_tol = tol(1e-12, n * kFloatEps * 1.0), v_tol = tol(1e-12, n * kFloatEps * 10.0);
+  EXPECT_NEAR(x.p.z(), 1.0 - g * h * h * n * (n - 1) / 2.0, p_tol);
+  EXPECT_NEAR(x.p.z(), 1.0 - 0.5 * g * t * t, 0.5 * g * h * t + p_tol);
+  EXPECT_NEAR(x.p.x(), t, p_tol);
+  EXPECT_NEAR(x.v.z(), -g * t, v_tol);
+  // Torque-free symmetric top (a cube): the angular velocity is constant. In
+  // float it is not, to the order of the momentum the step carries about W's
+  // origin: its orbital part m |p x v| rounds by eps m |p| |v| a step, and
+  // that error lands on the spin I w (I = m s^2 / 6): n eps m |p||v| / I.
+  const double I = 0.3 * 0.08 * 0.08 / 6, orbital = 0.3 * std::sqrt(2.0) * 1.0;  // |p| <= sqrt(2) m, |v| ~ 1 m/s
+  EXPECT_LT((x.w - Vec3(1, 2, 3)).norm(), tol(1e-9, n * kFloatEps * orbital / I));
 }
 
-TEST(Pendulum, SmallAnglePeriod) {
+TEST_P(Pendulum, SmallAnglePeriod) {
   const double L = 0.5, mass = 1.0, theta0 = 0.05;
-  const Model m = pendulumChain(1, L, mass);
+  const Model m = pendulumChain(1, L, mass, options());
   RobotState x0 = restState(m);
   x0.q[0] = theta0;
   Sim sim(m, x0);
@@ -56,12 +67,11 @@ TEST(Pendulum, SmallAnglePeriod) {
   const double I_pivot = mass * (0.01 * 0.01 * 2) / 12.0 + mass * L * L;
   // Finite amplitude stretches the period by theta0^2/16 (to second order).
   const double T_exact = 2 * std::numbers::pi * std::sqrt(I_pivot / (mass * 9.81 * L)) * (1 + theta0 * theta0 / 16);
-  EXPECT_NEAR(T / T_exact, 1.0, 1e-4) << "T = " << T << ", analytic " << T_exact;
+  EXPECT_NEAR(T / T_exact, 1.0, 1e-4) << "T = " << T << ", analytic " << T_exact;  // both precisions
 }
 
 // Largest |E(t) - E(0)| of a passive double pendulum released at (1, -0.5) rad.
-double doublePendulumDrift(double dt, double seconds) {
-  Options o;
+double doublePendulumDrift(Options o, double dt, double seconds) {
   o.dt = dt;
   const Model m = pendulumChain(2, 0.3, 0.5, o);
   RobotState x0 = restState(m);
@@ -78,10 +88,12 @@ double doublePendulumDrift(double dt, double seconds) {
 
 // Over 10 s the energy error stays within 2 % of the energy swing and is of
 // first order in the step: halving dt halves it. (It grows slowly and
-// linearly with time: docs/engine.md, "Integrator".)
-TEST(DoublePendulum, EnergyDriftIsBoundedAndFirstOrder) {
+// linearly with time: docs/engine.md, "Integrator".) Float's roundings, about
+// 1e4 x 6e-8 of the energy over the run, are far below the drift: the same
+// bounds.
+TEST_P(DoublePendulum, EnergyDriftIsBoundedAndFirstOrder) {
   const double scale = 9.81 * (0.5 * 0.3 + 0.5 * 0.6);  // m g L summed: the energy swing
-  const double d10 = doublePendulumDrift(1e-3, 10), half = doublePendulumDrift(0.5e-3, 10);
+  const double d10 = doublePendulumDrift(options(), 1e-3, 10), half = doublePendulumDrift(options(), 0.5e-3, 10);
   std::printf("double pendulum max |E - E0| over 10 s: %.3g J = %.3g of m g L; at dt/2: %.3g\n", d10, d10 / scale,
               half / scale);
   EXPECT_LT(d10 / scale, 0.02);
@@ -90,12 +102,13 @@ TEST(DoublePendulum, EnergyDriftIsBoundedAndFirstOrder) {
 }
 
 // Free flight without gravity: a worm whose servos drive a wave. Only internal
-// forces act, so linear and angular momentum stay at their start values.
-TEST(FreeFlight, MomentumConserved) {
+// forces act, so linear and angular momentum stay at their start values. In
+// float the carried momentum is rounded once per step: n roundings.
+TEST_P(FreeFlight, MomentumConserved) {
   auto d = moduleDescription();
   d.options.gravity = Vec3::Zero();
   ubot::Robot r = ubot::buildWorm(d, 4);
-  Model m = r.model;
+  Model m = inPrecision(r.model);
   m.options.ground = false;
   RobotState x0 = r.rest;
   x0.p = Vec3(0.3, -0.2, 1.0);
@@ -115,8 +128,13 @@ TEST(FreeFlight, MomentumConserved) {
     worst_ang = std::max(worst_ang, (ang(h) - ang(h0)).norm() / ang(h0).norm());
   }
   std::printf("free flight 1 s: relative momentum drift linear %.3g, angular %.3g\n", worst_lin, worst_ang);
-  EXPECT_LT(worst_lin, 1e-9);
-  EXPECT_LT(worst_ang, 1e-9);
+  EXPECT_LT(worst_lin, tol(1e-9, 1000 * kFloatEps));
+  EXPECT_LT(worst_ang, tol(1e-9, 1000 * kFloatEps));
 }
+
+UBOT_IN_BOTH_PRECISIONS(FreeFall);
+UBOT_IN_BOTH_PRECISIONS(Pendulum);
+UBOT_IN_BOTH_PRECISIONS(DoublePendulum);
+UBOT_IN_BOTH_PRECISIONS(FreeFlight);
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Box-ground contact against analytic answers: rest, incline, sliding, drops,
-// a pushed-in box released; box-box impacts that must not inject energy.
+// a pushed-in box released; box-box impacts that must not inject energy. Each
+// in double and in float lanes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,8 +46,10 @@ RobotState boxAt(const Model& m, const Vec3& p, const Quat& q = Quat::Identity()
   return s;
 }
 
-TEST(GroundContact, RestingPenetrationUnderOneMillimetre) {
-  const Model m = freeBox();
+class GroundContact : public BothPrecisions {};
+
+TEST_P(GroundContact, RestingPenetrationUnderOneMillimetre) {
+  const Model m = freeBox(options());
   Sim sim(m, boxAt(m, Vec3(0, 0, 0.04)));
   for (int k = 0; k < 2000; ++k) sim.step();
   const double penetration = -lowestVertex(sim);
@@ -55,11 +58,14 @@ TEST(GroundContact, RestingPenetrationUnderOneMillimetre) {
   EXPECT_GT(penetration, 0.0);
   // Static answer of the linear springs: m g / (4 k).
   EXPECT_NEAR(penetration, 0.3 * kG / (4 * m.options.contact.stiffness), 1e-7);
-  EXPECT_LT(sim.state().v.norm(), 1e-6);
+  // At rest in float the position is quantised to ulp(z) = 2 eps z, which
+  // four springs of stiffness k turn into a force, h of it into a speed.
+  const double k = m.options.contact.stiffness, ulp_z = 2 * kFloatEps * 0.04;
+  EXPECT_LT(sim.state().v.norm(), tol(1e-6, 4 * k * ulp_z * m.options.dt / 0.3));
 }
 
-TEST(GroundContact, StaticFrictionHoldsOnA20DegreeIncline) {
-  Options o;
+TEST_P(GroundContact, StaticFrictionHoldsOnA20DegreeIncline) {
+  Options o = options();
   const double a = 20.0 * std::numbers::pi / 180.0;
   const Quat tilt(Eigen::AngleAxisd(a, Vec3::UnitY()));
   o.ground_normal = tilt * Vec3::UnitZ();
@@ -73,8 +79,8 @@ TEST(GroundContact, StaticFrictionHoldsOnA20DegreeIncline) {
   EXPECT_LT(creep, 1e-3);
 }
 
-TEST(GroundContact, SlidingBoxDeceleratesAtMuG) {
-  const Model m = freeBox();
+TEST_P(GroundContact, SlidingBoxDeceleratesAtMuG) {
+  const Model m = freeBox(options());
   Sim sim(m, boxAt(m, Vec3(0, 0, 0.04)));
   for (int k = 0; k < 300; ++k) sim.step();  // settle
   // Kick it to 1 m/s along x, keeping its contact state.
@@ -99,8 +105,10 @@ TEST(GroundContact, SlidingBoxDeceleratesAtMuG) {
 // Contact must not add energy: from the last step before the box touches,
 // kinetic + potential + contact-spring energy never rises. (Before it, free
 // fall under symplectic Euler gains m g^2 h^2 / 2 a step: not the contact's.)
-void expectDropNeverGainsEnergy(const Quat& q) {
-  const Model m = freeBox();
+// In float each step's rounded state carries an energy error of about eps
+// times the energy: over n steps, n eps E.
+void expectDropNeverGainsEnergy(const Options& o, const Quat& q) {
+  const Model m = freeBox(o);
   Sim sim(m, boxAt(m, Vec3(0, 0, 0.14), q));  // 0.1 m above the ground (the centre of an upright box)
   double before = 0, worst = -1e9;
   bool touched = false;
@@ -116,19 +124,19 @@ void expectDropNeverGainsEnergy(const Quat& q) {
   std::printf("drop: max energy gain after touching %.3g J (energy before it %.4f J), final speed %.3g\n", worst,
               before, sim.state().v.norm());
   ASSERT_TRUE(touched);
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst, o.precision == Precision::Float ? 2000 * kFloatEps * before : 1e-9);
   EXPECT_LT(sim.state().v.norm(), 1e-3);
   EXPECT_LT(sim.state().w.norm(), 1e-2);
 }
 
-TEST(GroundContact, DroppedBoxSettlesWithoutGainingEnergy) { expectDropNeverGainsEnergy(Quat::Identity()); }
+TEST_P(GroundContact, DroppedBoxSettlesWithoutGainingEnergy) { expectDropNeverGainsEnergy(options(), Quat::Identity()); }
 
-TEST(GroundContact, DroppedTiltedBoxSettlesWithoutGainingEnergy) {
-  expectDropNeverGainsEnergy(Quat(Eigen::AngleAxisd(0.4, Vec3(1, 2, 0.5).normalized())));
+TEST_P(GroundContact, DroppedTiltedBoxSettlesWithoutGainingEnergy) {
+  expectDropNeverGainsEnergy(options(), Quat(Eigen::AngleAxisd(0.4, Vec3(1, 2, 0.5).normalized())));
 }
 
-TEST(GroundContact, PushedInBoxLeavesSlowly) {
-  const Model m = freeBox();
+TEST_P(GroundContact, PushedInBoxLeavesSlowly) {
+  const Model m = freeBox(options());
   Sim sim(m, boxAt(m, Vec3(0, 0, 0.04 - 0.005)));
   double fastest = 0;
   for (int k = 0; k < 500; ++k) {
@@ -138,5 +146,7 @@ TEST(GroundContact, PushedInBoxLeavesSlowly) {
   std::printf("pushed 5 mm in and released: fastest upward speed %.3g m/s\n", fastest);
   EXPECT_LT(fastest, 0.5);
 }
+
+UBOT_IN_BOTH_PRECISIONS(GroundContact);
 
 }  // namespace

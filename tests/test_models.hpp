@@ -1,6 +1,9 @@
 #pragma once
 // Small models for the engine tests, and a one-lane simulation helper.
+#include <gtest/gtest.h>
+
 #include <random>
+#include <string>
 
 #include "engine/batch_state.hpp"
 #include "engine/robot_kinematics.hpp"
@@ -8,6 +11,11 @@
 #include "engine/step.hpp"
 #include "ubot/module_description.hpp"
 #include "ubot/robot.hpp"
+
+namespace engine {
+// For gtest's test names (found by ADL).
+inline void PrintTo(Precision p, std::ostream* os) { *os << (p == Precision::Float ? "float" : "double"); }
+}  // namespace engine
 
 namespace testing_models {
 
@@ -107,5 +115,32 @@ struct Sim {
     return ws.kineticEnergy() + ws.potentialEnergy();
   }
 };
+
+// A test of the step run in both precisions (TEST_P, then
+// UBOT_IN_BOTH_PRECISIONS(Suite)): each check gives its tolerance in double
+// and in float, the float one derived where it is used. kFloatEps is float's
+// unit roundoff: the state is rounded to float once per step.
+inline constexpr double kFloatEps = 0x1p-24;
+class BothPrecisions : public ::testing::TestWithParam<Precision> {
+ protected:
+  bool inFloat() const { return GetParam() == Precision::Float; }
+  double tol(double in_double, double in_float) const { return inFloat() ? in_float : in_double; }
+  Options options() const {
+    Options o;
+    o.precision = GetParam();
+    return o;
+  }
+  // A model in this test's precision.
+  Model inPrecision(Model m) const {
+    m.options.precision = GetParam();
+    return m;
+  }
+};
+inline std::string precisionTestName(const ::testing::TestParamInfo<Precision>& i) {
+  return i.param == Precision::Float ? "Float" : "Double";
+}
+#define UBOT_IN_BOTH_PRECISIONS(Suite)                                                                 \
+  INSTANTIATE_TEST_SUITE_P(Lanes, Suite, ::testing::Values(Precision::Double, Precision::Float), \
+                           testing_models::precisionTestName)
 
 }  // namespace testing_models

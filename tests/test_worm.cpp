@@ -103,8 +103,11 @@ bool sameBits(const ubot::EpisodeResult& a, const ubot::EpisodeResult& b) {
   return std::memcmp(a.cog.data(), b.cog.data(), a.cog.size() * sizeof(ubot::CogSample)) == 0;
 }
 
-TEST(Determinism, SameInputsSameBitsWhateverTheBatch) {
-  const ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
+class Determinism : public BothPrecisions {};
+
+TEST_P(Determinism, SameInputsSameBitsWhateverTheBatch) {
+  ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
+  r.model = inPrecision(r.model);
   const auto c = ubot::ControllerType::TwoJointWave;
   const std::vector<double> genes = randomGenes(c, r, 3, 99);
   const auto batch = ubot::runEpisodes(r, c, genes, 3, {3.0, 1.0});
@@ -116,5 +119,7 @@ TEST(Determinism, SameInputsSameBitsWhateverTheBatch) {
     EXPECT_TRUE(sameBits(batch[l], alone)) << "alone vs in a batch of 3, lane " << l;
   }
 }
+
+UBOT_IN_BOTH_PRECISIONS(Determinism);
 
 }  // namespace

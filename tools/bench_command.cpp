@@ -8,9 +8,11 @@
 
 #include "arguments.hpp"
 #include "bench/bench_evolve.hpp"
+#include "bench/bench_fidelity.hpp"
 #include "bench/bench_report.hpp"
 #include "commands.hpp"
 #include "ubot/catalogue.hpp"
+#include "ubot/precision.hpp"
 
 namespace tools {
 
@@ -55,6 +57,12 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   b->add_option("--concurrent-runs", o.concurrent_runs,
                 "With --evolve: runs evolved at once (default: as ubot evolve's; 1: one run's batch on every thread)");
   b->add_option("--pool-runs", o.pool_runs, "With --evolve: of those, runs evaluated as one batch (default: as ubot evolve's)");
+  b->add_option("--precision", o.precision,
+                "Our engine's arithmetic: double, or float (twice the robots per SIMD register)")
+      ->capture_default_str();
+  b->add_option("--fidelity", o.fidelity,
+                "Measure float against double instead: N random controllers (2 .. 100000), whole episodes in "
+                "double and float at dt and dt/2, and the agreement of their distances");
 }
 
 namespace {
@@ -73,6 +81,7 @@ int runEvolveBench(const BenchOptions& o) {
   c.options.module_file = o.module_file;
   c.options.concurrent_runs = o.concurrent_runs;
   c.options.pool_runs = o.pool_runs;
+  c.options.precision = o.precision;
   c.threads = {1};
   if (o.threads > 1) c.threads.push_back(o.threads);
   const bench::EvolveBench b = bench::runEvolveBench(c);
@@ -84,6 +93,25 @@ int runEvolveBench(const BenchOptions& o) {
   return 0;
 }
 
+int runFidelityBench(const BenchOptions& o, const ubot::ModuleDescription& d) {
+  if (o.peers || o.evolve) throw ubot::InputError("--fidelity: not with --peers or --evolve");
+  bench::FidelityCase c;
+  c.seconds = episodeSeconds(o.seconds, d.episode_seconds);
+  c.controller = ubot::parseController(o.controller);
+  c.robot = ubot::buildNamedRobot(d, o.robot);
+  ubot::checkControllerFits(c.controller, c.robot);
+  c.count = o.fidelity;
+  c.seed = o.seed;
+  c.threads = o.threads;
+  progress("float and double, " + std::to_string(o.fidelity) + " controllers at dt and dt/2");
+  const bench::Fidelity f = bench::measureFidelity(c);
+  if (o.json)
+    std::cout << bench::fidelityJson(c, f).dump(2) << "\n";
+  else
+    std::cout << bench::fidelityText(c, f);
+  return 0;
+}
+
 }  // namespace
 
 int runBench(const BenchOptions& o) {
@@ -92,16 +120,19 @@ int runBench(const BenchOptions& o) {
   if (o.threads < 1 || o.threads > kMaxThreads)
     throw ubot::InputError("--threads " + std::to_string(o.threads) + ": allowed 1 .. " +
                            std::to_string(kMaxThreads));
+  const engine::Precision precision = ubot::parsePrecision(o.precision, "--precision");
   if (o.evolve) return runEvolveBench(o);
   if (o.repetitions < 1 || o.repetitions > kMaxRepetitions)
     throw ubot::InputError("--repetitions " + std::to_string(o.repetitions) + ": allowed 1 .. " +
                            std::to_string(kMaxRepetitions));
   const ubot::ModuleDescription d =
       ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
+  if (o.fidelity != 0) return runFidelityBench(o, d);
   bench::BenchCase c;
   c.seconds = episodeSeconds(o.seconds, d.episode_seconds);
   c.controller = ubot::parseController(o.controller);
   c.robot = ubot::buildNamedRobot(d, o.robot);
+  c.robot.model.options.precision = precision;
   ubot::checkControllerFits(c.controller, c.robot);
   c.batch = o.batch;
   c.threads = o.threads;

@@ -25,6 +25,8 @@ struct BenchOptions {
   long generations = 5;
   int concurrent_runs = 0;  // 0: as many as threads
   int pool_runs = 0;        // 0: 1
+  std::string precision = "double";  // of our engine's lanes
+  int fidelity = 0;         // > 0: float against double on this many random controllers instead
 };
 
 void addBenchCommand(CLI::App& app, BenchOptions& o);

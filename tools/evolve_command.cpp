@@ -48,6 +48,10 @@ void addEvolveCommand(CLI::App& app, EvolveArguments& a) {
                 "hybrid: generations of BSB-PSO before OB-PSO takes over (default: half)");
   c->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");
   c->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
+  c->add_option("--precision", o.precision,
+                "The engine's arithmetic: double, or float (twice the robots per SIMD register; its fidelity: "
+                "ubot bench --fidelity)")
+      ->capture_default_str();
   c->add_option("--out", o.out, "Directory for the results (created; must not hold an experiment)");
   c->add_option("--resume", o.resume, "Continue the experiment in this directory (other options must agree or be left out)");
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it");

@@ -12,6 +12,7 @@ add_library(ubot_robots
   export_mjcf.cpp
   export_urdf.cpp
   controller.cpp
+  precision.cpp
   behaviour.cpp
   episode.cpp
   fitness_oracle.cpp

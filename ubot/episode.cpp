@@ -30,10 +30,10 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, ControllerType c, const s
   const long per_sample = std::max(1L, std::lround(set.sample_period / m.options.dt));
   std::vector<EpisodeResult> out(count);
   for (EpisodeResult& e : out) e.cog.reserve(steps / per_sample);
-  const int blocks = static_cast<int>(s.scratch.size());
+  const int blocks = s.blocks();
   std::vector<std::vector<double>> targets(blocks, std::vector<double>(m.numJoints()));
   std::vector<engine::RobotKinematics> kin(blocks, engine::RobotKinematics(m));
-  const int width = engine::BatchState::kLanesPerBlock;
+  const int width = s.blockWidth();
   // The controller's targets for lanes [first, first + n) at time t.
   auto setTargets = [&](int first, int n, double t) {
     std::vector<double>& tg = targets[first / width];

@@ -32,8 +32,8 @@ void checkParallelism(const EvolveOptions& o) {
 
 }  // namespace
 
-std::size_t fullBlockPool(long particles, long runs) {
-  const long width = engine::BatchState::kLanesPerBlock;
+std::size_t fullBlockPool(long particles, long runs, engine::Precision precision) {
+  const long width = engine::BatchState::blockWidth(precision);
   for (long p = 1; p <= std::min(8L, runs); ++p)
     if (p * particles % width == 0) return static_cast<std::size_t>(p);
   return 1;
@@ -51,7 +51,8 @@ Evolution::Evolution(const EvolveOptions& options, search::RunShare share) {
   // Idle threads still help the pools that are left.
   const std::size_t runs = experiment_.plan.runs;
   const std::size_t pool = options.pool_runs > 0 ? static_cast<std::size_t>(options.pool_runs)
-                                                 : fullBlockPool(experiment_.options.particles, static_cast<long>(runs));
+                                                 : fullBlockPool(experiment_.options.particles, static_cast<long>(runs),
+                                                                 experiment_.oracle->robot().model.options.precision);
   concurrent_ = std::min<std::size_t>(options.concurrent_runs > 0 ? static_cast<std::size_t>(options.concurrent_runs)
                                                                   : static_cast<std::size_t>(threads_) * pool,
                                       runs);

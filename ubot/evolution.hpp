@@ -16,7 +16,7 @@ namespace ubot {
 // The default of --pool-runs: the fewest runs whose swarms of `particles`
 // fill whole SIMD blocks (20 particles in blocks of 8: 2 runs, 40 robots),
 // at most 8 and at most `runs`; 1 if none does.
-std::size_t fullBlockPool(long particles, long runs);
+std::size_t fullBlockPool(long particles, long runs, engine::Precision precision = engine::Precision::Double);
 
 class Evolution {
  public:

@@ -10,6 +10,7 @@
 #include "search/run_files.hpp"
 #include "ubot/catalogue.hpp"
 #include "ubot/oracle_problem.hpp"
+#include "ubot/precision.hpp"
 
 #ifndef UBOT_VERSION
 #define UBOT_VERSION "unknown"
@@ -50,7 +51,10 @@ json description(const Experiment& e) {
   static const char* kBehaviourNames[] = {"centre trajectory", "speed projection", "end position", "distance"};
   json options = givenOptionsJson(o);
   options["module"] = o.module_file;
-  return json{
+  // A double experiment's record is what it was before float lanes existed.
+  const bool in_float = oracle.robot().model.options.precision == engine::Precision::Float;
+  if (!in_float) options.erase("precision");
+  json record{
       {"ubot_version", UBOT_VERSION},
       {"options", options},
       {"robot",
@@ -69,6 +73,8 @@ json description(const Experiment& e) {
       {"behaviour", {{"index", e.behaviour}, {"name", kBehaviourNames[e.behaviour - 1]}}},
       {"objective", "distance (m) between the COG at t = 0 and at the end of the episode; larger is better"},
   };
+  if (in_float) record["episode"]["precision"] = "float";
+  return record;
 }
 
 }  // namespace
@@ -138,6 +144,7 @@ Experiment resolveExperiment(const EvolveOptions& given) {
         " (the module file's sample period) .. 3600");
 
   Robot robot = buildNamedRobot(d, o.robot);
+  robot.model.options.precision = parsePrecision(o.precision, "--precision");
   if (!robot.config.file.empty()) {
     e.robot_file = absolute(robot.config.file);
     e.robot_hash = search::fnv1a64Hex(search::readWholeFile(e.robot_file, "--robot"));
@@ -170,7 +177,8 @@ json givenOptionsJson(const EvolveOptions& o) {
               {"radius", orNull(o.radius, o.radius < 0)},
               {"novelty-generations", orNull(o.novelty_generations, o.novelty_generations == -1)},
               {"seconds", o.seconds},
-              {"module", o.module_file.empty() ? std::string() : absolute(o.module_file)}};
+              {"module", o.module_file.empty() ? std::string() : absolute(o.module_file)},
+              {"precision", o.precision}};
 }
 
 EvolveOptions optionsFromJson(const json& j, const std::string& file) {
@@ -205,6 +213,8 @@ EvolveOptions optionsFromJson(const json& j, const std::string& file) {
     }
     o.seconds = j.at("seconds").get<double>();
     o.module_file = j.at("module").get<std::string>();
+    // Experiments from before the float engine ran in double.
+    o.precision = j.contains("precision") ? j.at("precision").get<std::string>() : std::string("double");
   } catch (const json::exception& err) {
     bad(file + ": field 'options' is not what ubot evolve writes: " + err.what());
   }
@@ -223,8 +233,10 @@ Experiment experimentToResume(const EvolveOptions& given) {
   for (const std::string& name : given.given) {
     if (!given_values.contains(name)) continue;  // resume, out, threads, concurrent-runs
     const json& value = given_values.at(name);
-    const std::string was = stored_values.is_object() && stored_values.contains(name) ? stored_values.at(name).dump()
-                                                                                     : std::string("missing");
+    const bool stored_has = stored_values.is_object() && stored_values.contains(name);
+    const std::string was = stored_has            ? stored_values.at(name).dump()
+                            : name == "precision" ? std::string("\"double\"")
+                                                  : std::string("missing");
     if (was != value.dump())
       bad("--" + name + " " + (value.is_string() ? value.get<std::string>() : value.dump()) +
           " conflicts with the experiment in " + dir + " (" + name + " = " + was +

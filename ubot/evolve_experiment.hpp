@@ -31,6 +31,7 @@ struct EvolveOptions {
   long novelty_generations = -1;  // hybrid; -1: half the generations
   double seconds = -1;            // < 0: the module file's episode length
   std::string module_file;        // "": the default module file
+  std::string precision = "double";  // the engine's lanes: double or float (ubot/precision.hpp)
   std::string out;                // a new experiment's directory
   std::string resume;             // or the directory of one to continue
   int threads = 0;                // 0: every core

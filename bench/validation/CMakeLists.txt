@@ -3,7 +3,6 @@
 # its text and JSON report. Built only when CMake found Bullet.
 if(UBOT_HAVE_BULLET)
   add_library(ubot_validation
-    crosscheck_stats.cpp
     crosscheck_kinematics.cpp
     crosscheck_contacts.cpp
     crosscheck_gaits.cpp
@@ -11,5 +10,5 @@ if(UBOT_HAVE_BULLET)
     crosscheck_format.cpp
   )
   target_link_libraries(ubot_validation PUBLIC ubot_peer_bullet ubot_robots nlohmann_json::nlohmann_json
-                                        PRIVATE ubot_bench_core)
+                                        PUBLIC ubot_bench_core)
 endif()

@@ -1,0 +1,219 @@
+#include "block_step.hpp"
+
+#include <cmath>
+
+#include "block_contacts.hpp"
+#include "block_dynamics.hpp"
+#include "tree.hpp"
+
+namespace engine {
+
+using namespace lanes;
+
+namespace {
+
+#ifdef UBOT_FLOAT_LANES
+std::vector<BlockWorkspace>& workspaces(BatchState& s) { return s.scratch_float; }
+#else
+std::vector<BlockWorkspace>& workspaces(BatchState& s) { return s.scratch; }
+#endif
+
+// rad: below this rotation angle sin(theta/2)/theta is taken from its series
+// 1/2 - theta^2/48 (its next term, theta^4/3840, is below 1e-27 there).
+constexpr double kSeriesAngle = 1e-6;
+
+// exp of the rotation vector r as a unit quaternion, times q, normalized:
+// sin(theta/2)/theta with its series near zero.
+void rotateQuat(const V3& r, Lanes q[4]) {
+  const Lanes theta = lanes::sqrt(squaredNorm(r));
+  const Lanes half = 0.5 * theta;
+  const Mask big = theta > kSeriesAngle;
+  const Lanes k = select(big, lanes::sin(half) / select(big, theta, Lanes(1.0)), 0.5 - theta * theta / 48.0);
+  const Lanes dw = lanes::cos(half), dx = k * r.e[0], dy = k * r.e[1], dz = k * r.e[2];
+  const Lanes w = dw * q[0] - dx * q[1] - dy * q[2] - dz * q[3];
+  const Lanes x = dw * q[1] + dx * q[0] + dy * q[3] - dz * q[2];
+  const Lanes y = dw * q[2] - dx * q[3] + dy * q[0] + dz * q[1];
+  const Lanes z = dw * q[3] + dx * q[2] - dy * q[1] + dz * q[0];
+  const Lanes inv = 1.0 / lanes::sqrt(w * w + x * x + y * y + z * z);
+  q[0] = w * inv;
+  q[1] = x * inv;
+  q[2] = y * inv;
+  q[3] = z * inv;
+}
+
+// Moves a block of the batch into lanes (BatchState::read, Soa::load) and
+// back. The padding lanes of the last block repeat its first lane; they are
+// stepped and thrown away.
+void gather(const Model& m, const BatchState& s, int first, int count, BlockWorkspace& w) {
+  s.read(first, count, w);
+  for (int k = 0; k < 6; ++k) w.momentum.e[k] = s.momentum.load<Lanes>(k, first, count);
+  w.momentum_valid = s.momentum_valid.load<Lanes>(0, first, count) > 0.0;
+  for (int j = 0; j < m.numJoints(); ++j) {
+    w.target[j] = s.target.load<Lanes>(j, first, count);
+    w.torque_input[j] = s.torque.load<Lanes>(j, first, count);
+  }
+  for (int r = 0; r < m.numGroundPoints(); ++r) {
+    for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = s.anchor.load<Lanes>(3 * r + k, first, count);
+    w.ground_mode[r] = s.ground_mode.load<Lanes>(r, first, count);
+    w.ground_force[r] = s.ground_force.load<Lanes>(r, first, count);
+  }
+}
+
+// A masked store: a full block writes its kept lanes in one instruction; the
+// last, short block lane by lane (its row may end before the register does).
+void storeRow(Soa& a, int row, int first, const Mask& keep, bool full, const Lanes& x) {
+  double* p = a.row(row) + first;
+  if (full) {
+    // An unmasked store where every lane is kept: float lanes then convert
+    // in registers instead of element by element.
+    if (stdx::all_of(keep))
+      x.copy_to(p, stdx::element_aligned);
+    else
+      stdx::where(keep, x).copy_to(p, stdx::element_aligned);
+    return;
+  }
+  for (int l = 0; l < kLaneWidth; ++l)
+    if (keep[l]) p[l] = x[l];
+}
+
+void scatter(const Model& m, const BlockWorkspace& w, int first, int count, const bool keep[], BatchState& s) {
+  Mask keep_mask(false);
+  for (int l = 0; l < kLaneWidth; ++l) keep_mask[l] = keep[l];
+  const bool full = count == kLaneWidth;
+  const auto store = [&](Soa& a, int row, const Lanes& x) { storeRow(a, row, first, keep_mask, full, x); };
+  for (int k = 0; k < 3; ++k) {
+    store(s.root_p, k, w.root_p.e[k]);
+    store(s.root_w, k, w.root_twist.e[k]);
+    store(s.root_v, k, w.root_twist.e[3 + k]);
+  }
+  for (int k = 0; k < 4; ++k) store(s.root_quat, k, w.root_quat[k]);
+  for (int k = 0; k < 6; ++k) store(s.momentum, k, w.momentum.e[k]);
+  store(s.momentum_valid, 0, maskToLanes(w.momentum_valid));
+  for (int j = 0; j < m.numJoints(); ++j) {
+    store(s.q, j, w.q[j]);
+    store(s.qd, j, w.qd[j]);
+  }
+  for (int r = 0; r < m.numGroundPoints(); ++r) {
+    for (int k = 0; k < 3; ++k) store(s.anchor, 3 * r + k, w.anchor[r].e[k]);
+    store(s.ground_mode, r, w.ground_mode[r]);
+    store(s.ground_force, r, w.ground_force[r]);
+  }
+}
+
+// A lane is healthy while everything is finite and no speed runs away.
+Mask healthy(const Model& m, const BlockWorkspace& w) {
+  const double vmax = m.options.max_speed;
+  const Lanes vmax2(vmax * vmax);
+  Mask ok = squaredNorm(ang(w.root_twist)) < vmax2 && squaredNorm(lin(w.root_twist)) < vmax2;
+  for (int k = 0; k < 3; ++k) ok = ok && lanes::isfinite(w.root_p.e[k]);
+  for (int k = 0; k < 4; ++k) ok = ok && lanes::isfinite(w.root_quat[k]);
+  for (int j = 0; j < m.numJoints(); ++j) ok = ok && lanes::isfinite(w.q[j]) && lanes::abs(w.qd[j]) < vmax;
+  return ok;
+}
+
+void sumForces(const Model& m, BlockWorkspace& w, const std::vector<V6>& f_other) {
+  for (int i = 0; i < m.numBodies(); ++i)
+    w.f_ext[i] = m.options.ground ? f_other[i] + w.f_ground[i] : f_other[i];
+}
+
+}  // namespace
+
+// One step of the block's lanes, all in lockstep (docs/engine.md, "The step").
+void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, long step_index) {
+  BlockWorkspace& w = workspaces(s)[block];
+  const int first = block * kLaneWidth, count = std::min(kLaneWidth, s.lanes - first);
+  bool live[kLaneWidth];
+  for (int l = 0; l < kLaneWidth; ++l) live[l] = l < count && !s.failed[first + l];
+  gather(m, s, first, count, w);
+  const double h = m.options.dt;
+  const bool floating = !m.options.fixed_base;
+  std::vector<V6>& f_other = w.f_other;
+
+  if (floating && !stdx::all_of(w.momentum_valid)) {  // a lane's first step: momentum from the state
+    computePositions(m, w);
+    computeVelocities(m, w);
+    const V6 h0 = spatialMomentumW(m, w);
+    for (int k = 0; k < 6; ++k) w.momentum.e[k] = select(w.momentum_valid, w.momentum.e[k], h0.e[k]);
+  }
+  // Symplectic Euler, positions first: q1 = q0 + h qd0, then qd1 = qd0 + h qdd(q1, qd0).
+  // The root twist is (w; v_O), O the root origin, so v_O is the origin's velocity.
+  w.root_p = w.root_p + Lanes(h) * lin(w.root_twist);
+  rotateQuat(Lanes(h) * ang(w.root_twist), w.root_quat);
+  for (int j = 0; j < m.numJoints(); ++j) w.q[j] += h * w.qd[j];
+  computePositions(m, w);
+  computeVelocities(m, w);
+
+  gravityForces(m, w, f_other);
+  blockSelfContacts(m, w, live, f_other);
+  for (int j = 0; j < m.numJoints(); ++j) w.limit_force[j] = 0.0;
+  blockJointTorques(m, w);
+  Lanes ground_points(0.0);
+  if (m.options.ground) blockGroundContacts(m, w, ground_points);
+  sumForces(m, w, f_other);
+  articulatedBodyForward(m, w);
+  PassCounts& pc = w.pass_counts;
+  ++pc.steps;
+  ++pc.passes;
+  // More passes while some lane got a contact or limit state wrong: a vertex
+  // that stuck but needed more friction than the cone allows slides, a limit
+  // the new velocity would cross is switched on, a box-box point short of its
+  // separation speed gets more impulse. A lane with nothing to correct gets
+  // the same bits from a pass again (same inputs), so its result does not
+  // depend on its neighbours. kMaxPasses bounds the work.
+  constexpr int kMaxPasses = 4;
+  for (int pass = 1; pass < kMaxPasses; ++pass) {
+    const Mask slips = m.options.ground ? blockFinishGroundContacts(m, w, false) : Mask(false);
+    const Mask limits = blockMissedLimits(m, w);
+    const Mask pushes = blockCorrectSelfContacts(m, w, live, f_other);
+    if (stdx::none_of(slips || limits || pushes)) break;
+    ++pc.passes;
+    pc.slips += stdx::any_of(slips);
+    pc.limits += stdx::any_of(limits);
+    pc.pushes += stdx::any_of(pushes);
+    pc.lanes_needing += stdx::popcount(slips || limits || pushes);
+    if (stdx::any_of(slips)) {
+      Lanes unused(0.0);
+      blockGroundContacts(m, w, unused, true);
+    }
+    if (stdx::any_of(limits)) blockJointTorques(m, w);
+    sumForces(m, w, f_other);
+    // A slip or a limit changes the implicit terms, so the inertias too; a
+    // box-box top-up changes forces alone.
+    if (stdx::any_of(slips || limits))
+      articulatedBodyForward(m, w);
+    else
+      articulatedForces(m, w);
+  }
+  if (m.options.ground) blockFinishGroundContacts(m, w, true);
+
+  // Velocities. The root origin's classical acceleration is a_O + w x v_O.
+  const V3 om = ang(w.root_twist), vo = lin(w.root_twist);
+  w.root_twist = spatial(om + Lanes(h) * ang(w.a[0]), vo + Lanes(h) * (lin(w.a[0]) + cross(om, vo)));
+  for (int j = 0; j < m.numJoints(); ++j) w.qd[j] += h * w.qdd[j];
+  if (floating) {
+    // dH/dt = external force, with the implicit part of the contact forces:
+    // the momentum the new velocities must carry.
+    for (int i = 0; i < m.numBodies(); ++i)
+      if (w.has_implicit[i]) w.f_ext[i] -= mul(w.implicit_body[i], w.a[i]);
+    w.momentum += Lanes(h) * externalForceW(m, w);
+    computeVelocities(m, w);
+    conserveMomentum(m, w, w.momentum);
+  }
+  w.momentum_valid = Mask(floating);
+
+  const Mask ok = healthy(m, w);
+  bool keep[kLaneWidth];
+  for (int l = 0; l < kLaneWidth; ++l) {
+    keep[l] = live[l] && ok[l];
+    if (!live[l]) continue;
+    if (!ok[l]) {  // frozen at its last good state
+      s.failed[first + l] = 1;
+      s.failed_step[first + l] = step_index;
+      continue;
+    }
+    s.contact_points[first + l] += ground_points[l] + w.contacts[l];
+  }
+  scatter(m, w, first, count, keep, s);
+}
+
+}  // namespace engine
