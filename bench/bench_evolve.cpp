@@ -8,6 +8,7 @@
 
 #include "engine/batch_state.hpp"
 #include "ubot/evolution.hpp"
+#include "ubot/precision.hpp"
 
 namespace bench {
 
@@ -34,7 +35,7 @@ EvolveBench runEvolveBench(const EvolveBenchCase& c) {
   EvolveBench b;
   const long particles = c.options.particles;
   b.episodes = c.options.runs * c.options.generations * particles;
-  const long width = engine::BatchState::blockWidth(engine::Precision::Double);
+  const long width = engine::BatchState::blockWidth(ubot::parsePrecision(c.options.precision, "--precision"));
   for (const int threads : c.threads) {
     const ScratchDir dir;
     ubot::EvolveOptions o = c.options;
@@ -70,7 +71,7 @@ std::string evolveBenchText(const EvolveBenchCase& c, const EvolveBench& b) {
     s << line;
   }
   std::snprintf(line, sizeof line, "(lanes/episode: SIMD lanes stepped per episode, in whole blocks of %d)\n",
-                engine::BatchState::blockWidth(engine::Precision::Double));
+                engine::BatchState::blockWidth(ubot::parsePrecision(c.options.precision, "--precision")));
   s << line;
   return s.str();
 }

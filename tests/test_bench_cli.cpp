@@ -101,6 +101,39 @@ TEST(BenchCli, BadOptionsGetOneLineAndExitCode2) {
   expectUsageError("bench --module /nonexistent.json", "/nonexistent.json: cannot open");
 }
 
+// --precision float: our engine in float lanes, twice the robots per block.
+TEST(BenchCli, FloatLanesRunAndSayTheirWidth) {
+  const cli::Result r = run(std::string(kSmall) + " --precision float");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  expectFiniteRecord(j["engines"]["ours"], "ours");
+  EXPECT_TRUE(contains(j["engines"]["ours"]["settings"].get<std::string>(), "float lanes (")) << r.out;
+  expectUsageError("bench --precision half", "--precision half: allowed double, float");
+}
+
+// --fidelity: float against double on random controllers. Over half a second
+// (chaos has little time to grow) float's rounding moves worm-2's distances
+// less than halving the time step does; the verdict follows its stated rule.
+TEST(BenchCli, FidelityComparesFloatWithDoubleAndEachWithItselfAtHalfTheStep) {
+  const cli::Result r = run("bench --fidelity 8 --robot worm-2 --controller wave --seconds 0.5 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["runs"].size(), 4u);
+  EXPECT_EQ(j["runs"][2]["precision"], "float");
+  EXPECT_DOUBLE_EQ(j["runs"][1]["dt"].get<double>(), 0.5 * j["runs"][0]["dt"].get<double>());
+  for (const auto& run : j["runs"]) EXPECT_EQ(run["failed"].get<int>(), 0);
+  const double fd = j["float_vs_double"]["spearman"], half = j["double_half_vs_double"]["spearman"];
+  for (const char* diff : {"median_abs_diff_m", "max_abs_diff_m"})
+    EXPECT_LT(j["float_vs_double"][diff].get<double>(), j["double_half_vs_double"][diff].get<double>()) << diff;
+  EXPECT_GT(fd, 0.9);
+  EXPECT_EQ(j["good_enough"].get<bool>(), fd >= half && j["failed_only_in_float"].get<int>() == 0);
+  const cli::Result text = run("bench --fidelity 3 --robot worm-2 --seconds 0.2");
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_TRUE(contains(text.out, "float vs double (dt)")) << text.out;
+  expectUsageError("bench --fidelity 1", "--fidelity 1: allowed 2 .. 100000");
+  expectUsageError("bench --fidelity 5 --peers", "--fidelity: not with --peers or --evolve");
+}
+
 // --evolve: whole OB-PSO runs at 1 thread and at --threads, in a scratch
 // directory that is gone afterwards.
 TEST(BenchCli, EvolveMeasuresWholeRunsAtOneThreadAndMore) {

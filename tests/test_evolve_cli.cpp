@@ -101,6 +101,32 @@ TEST(EvolveCli, PooledRunsGiveTheFilesOfRunsEvaluatedAlone) {
   cli::expectSameFiles(alone, mixed);
 }
 
+// Float lanes: recorded in the experiment, the same files whatever the
+// threads or the pooling (16 lanes a block: 6 particles in pools of 1 and 3),
+// resumed in float, and not to be resumed in double.
+TEST(EvolveCli, FloatExperimentsAreRecordedDeterministicAndKeptFloat) {
+  const std::string one = freshDir("float-1"), two = freshDir("float-2"), dbl = freshDir("float-double");
+  const std::string args = kTiny + "--algorithm bsb-pso --behaviour 2 --generations 4 --runs 3 ";
+  ASSERT_EQ(cli::run(args + "--precision float --threads 1 --pool-runs 1 --out " + one).code, 0);
+  const cli::Result r = cli::run(args + "--precision float --threads 2 --concurrent-runs 3 --pool-runs 3 --out " + two);
+  ASSERT_EQ(r.code, 0) << r.out;
+  cli::expectSameFiles(one, two);
+  const auto e = readJson(one + "/experiment.json");
+  EXPECT_EQ(e["options"]["precision"], "float");
+  EXPECT_EQ(e["episode"]["precision"], "float");
+  // A double experiment's record has no precision field: it is as before.
+  ASSERT_EQ(cli::run(args + "--out " + dbl).code, 0);
+  const auto d = readJson(dbl + "/experiment.json");
+  EXPECT_FALSE(d["options"].contains("precision"));
+  EXPECT_FALSE(d["episode"].contains("precision"));
+  // Float and double give different bits, though the same search.
+  EXPECT_NE(cli::readFile(one + "/run-000-results.csv"), cli::readFile(dbl + "/run-000-results.csv"));
+  expectUsageError("evolve --resume " + one + " --precision double", "--precision double conflicts with");
+  expectUsageError("evolve --resume " + dbl + " --precision float", "--precision float conflicts with");
+  expectUsageError(args + "--precision half --out " + freshDir("float-bad"), "--precision half: allowed double, float");
+  EXPECT_EQ(cli::run("evolve --resume " + one + " --precision float").code, 0);
+}
+
 // Waits until run 0 has saved at least `rows` generations; false if the
 // process ended first.
 bool waitForGenerations(pid_t pid, const std::string& dir, int rows) {
