@@ -82,7 +82,8 @@ void bindExperiments(py::module_& m) {
       "the same files in `out` and the same bits; or continues the one in `resume` (options given again must\n"
       "agree with it). Options left None take the command line's defaults:\n  " + defaultsText() + ";\n"
       "  controller: the robot's; k, radius, novelty_generations: the algorithm's; seconds: the module file's;\n"
-      "  module_file: the default one; threads: every core; pool_runs and concurrent_runs: as ubot evolve's.\n"
+      "  module_file: the default one; threads: every core; pool_runs and concurrent_runs: as ubot evolve's;\n"
+      "  precision: \"double\" (or \"float\": the engine's float lanes).\n"
       "The GIL is released; Ctrl-C stops after the generations in progress, everything saved, and raises\n"
       "KeyboardInterrupt. Returns read_experiment(dir, top).";
   m.def(
@@ -94,7 +95,8 @@ void bindExperiments(py::module_& m) {
          std::optional<long> runs, std::optional<std::uint64_t> seed, std::optional<long> k,
          std::optional<double> radius, std::optional<long> novelty_generations, std::optional<double> seconds,
          std::optional<std::filesystem::path> module_file, std::optional<int> threads,
-         std::optional<int> concurrent_runs, std::optional<int> pool_runs, std::size_t top) {
+         std::optional<int> concurrent_runs, std::optional<int> pool_runs, std::optional<std::string> precision,
+         std::size_t top) {
         ubot::EvolveOptions o;
         const auto str = [](const std::optional<std::filesystem::path>& p) {
           return p ? std::optional<std::string>(p->string()) : std::nullopt;
@@ -117,6 +119,7 @@ void bindExperiments(py::module_& m) {
         give(o, threads, o.threads, "threads");
         give(o, concurrent_runs, o.concurrent_runs, "concurrent-runs");
         give(o, pool_runs, o.pool_runs, "pool-runs");
+        give(o, precision, o.precision, "precision");
         std::string dir;
         runInterruptibly([&](const std::atomic<bool>& stop) {
           ubot::Evolution evolution(o);
@@ -133,7 +136,8 @@ void bindExperiments(py::module_& m) {
       py::arg("seed") = py::none(), py::arg("k") = py::none(), py::arg("radius") = py::none(),
       py::arg("novelty_generations") = py::none(), py::arg("seconds") = py::none(),
       py::arg("module_file") = py::none(), py::arg("threads") = py::none(), py::arg("concurrent_runs") = py::none(),
-      py::arg("pool_runs") = py::none(), py::arg("top") = 20, evolve_doc.c_str());
+      py::arg("pool_runs") = py::none(), py::arg("precision") = py::none(), py::arg("top") = 20,
+      evolve_doc.c_str());
 }
 
 }  // namespace ubot_python

@@ -10,6 +10,7 @@
 #include "gene_arrays.hpp"
 #include "thread_limit.hpp"
 #include "ubot/named_oracle.hpp"
+#include "ubot/precision.hpp"
 
 namespace ubot_python {
 namespace {
@@ -64,12 +65,14 @@ py::list geneRangeList(const ubot::FitnessOracle& o) {
 
 constexpr const char* kOracleDoc = R"(The fitness oracle of one robot and controller (docs/api.md).
 
-Oracle(robot, controller=None, module=None, seconds=None)
+Oracle(robot, controller=None, module=None, seconds=None, precision="double")
   robot       a catalogue name (worm-1 .. worm-32, snake-like, four-legged, ...) or a
               configuration file's path
   controller  "independent", "wave" or "two-joint-wave"; None: the robot's own
   module      the module description file; None: the one the command line uses
   seconds     episode length in s; None: the module file's (10)
+  precision   the engine's lanes: "double", or "float" (twice the robots per SIMD
+              register; its fidelity: ubot bench --fidelity)
 ValueError (ubot.InputError) names a bad choice and what is allowed.)";
 
 constexpr const char* kEvaluateDoc = R"(Runs one episode per row of genes, all as one batch.
@@ -100,16 +103,18 @@ py::class_<ubot::FitnessOracle> bindOracle(py::module_& m) {
   py::class_<ubot::FitnessOracle> oracle(m, "Oracle", kOracleDoc);
   oracle
       .def(py::init([](const std::filesystem::path& robot, const std::optional<std::string>& controller,
-                       const std::optional<std::filesystem::path>& module, std::optional<double> seconds) {
+                       const std::optional<std::filesystem::path>& module, std::optional<double> seconds,
+                       const std::string& precision) {
              ubot::OracleChoice c;
              c.robot = robot.string();
              c.controller = controller.value_or("");
              c.module_file = module ? module->string() : "";
              c.seconds = seconds;
+             c.precision = precision;
              return ubot::makeOracle(c);
            }),
            py::arg("robot"), py::arg("controller") = py::none(), py::arg("module") = py::none(),
-           py::arg("seconds") = py::none())
+           py::arg("seconds") = py::none(), py::arg("precision") = "double")
       .def_property_readonly("gene_ranges", &geneRangeList, "[(name, lower, upper)] per gene, in gene order")
       .def_property_readonly("gene_count", &ubot::FitnessOracle::geneCount)
       .def_property_readonly("robot", [](const ubot::FitnessOracle& o) { return o.robot().name; })
@@ -122,6 +127,9 @@ py::class_<ubot::FitnessOracle> bindOracle(py::module_& m) {
       .def_property_readonly("samples", &ubot::FitnessOracle::samples, "COG samples per episode")
       .def_property_readonly("dt", [](const ubot::FitnessOracle& o) { return o.robot().model.options.dt; },
                              "time step in s")
+      .def_property_readonly(
+          "precision", [](const ubot::FitnessOracle& o) { return ubot::precisionName(o.robot().model.options.precision); },
+          "the engine's lanes: double or float")
       .def(
           "evaluate",
           [](const ubot::FitnessOracle& o, const GeneArray& genes, std::optional<int> threads) {
@@ -133,7 +141,8 @@ py::class_<ubot::FitnessOracle> bindOracle(py::module_& m) {
           py::arg("genes"), py::arg("threads") = py::none(), kEvaluateDoc)
       .def("__repr__", [](const ubot::FitnessOracle& o) {
         return "ubot.Oracle('" + o.robot().name + "', controller='" + ubot::controllerName(o.controller()) +
-               "', seconds=" + py::repr(py::float_(o.settings().seconds)).cast<std::string>() + ")";
+               "', seconds=" + py::repr(py::float_(o.settings().seconds)).cast<std::string>() +
+               (o.robot().model.options.precision == engine::Precision::Float ? ", precision='float'" : "") + ")";
       });
   return oracle;
 }

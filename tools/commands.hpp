@@ -20,6 +20,7 @@ struct SimOptions {
   bool json = false;
   std::string trajectory;
   std::string module_file;
+  std::string precision = "double";
 };
 
 void addSimCommand(CLI::App& app, SimOptions& o);

@@ -13,6 +13,7 @@
 #include "engine/robot_kinematics.hpp"
 #include "ubot/catalogue.hpp"
 #include "ubot/episode.hpp"
+#include "ubot/precision.hpp"
 
 namespace tools {
 
@@ -35,6 +36,7 @@ void addSimCommand(CLI::App& app, SimOptions& o) {
   sim->add_option("--trajectory", o.trajectory,
                   "Write every body's pose at 50 Hz to this CSV file (t,body,x,y,z,qw,qx,qy,qz)");
   sim->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
+  sim->add_option("--precision", o.precision, "The engine's arithmetic: double or float")->capture_default_str();
 }
 
 namespace {
@@ -61,6 +63,7 @@ int runSim(const SimOptions& o) {
       throw ubot::InputError("--dt " + std::to_string(*o.dt) + ": allowed 0 < dt <= 0.01 s");
     d.options.dt = *o.dt;
   }
+  d.options.precision = ubot::parsePrecision(o.precision, "--precision");
   const double seconds = episodeSeconds(o.seconds, d.episode_seconds);
   const ubot::Robot robot = ubot::buildNamedRobot(d, o.robot);
   const ubot::ControllerType c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
@@ -93,6 +96,7 @@ int runSim(const SimOptions& o) {
     j["genes"] = genes;
     j["seconds"] = seconds;
     j["dt"] = robot.model.options.dt;
+    j["precision"] = ubot::precisionName(robot.model.options.precision);
     nlohmann::json cog = nlohmann::json::array();
     for (std::size_t k = 0; k < res.cog.size(); ++k)
       cog.push_back({{"t", (k + 1) * d.sample_period}, {"x", res.cog[k].x}, {"y", res.cog[k].y}});
@@ -111,7 +115,8 @@ int runSim(const SimOptions& o) {
   }
   std::cout << std::fixed << std::setprecision(4);
   std::cout << robot.name << ", " << ubot::controllerName(c) << " controller, genes " << o.genes << ", " << seconds
-            << " s at dt = " << robot.model.options.dt << " s\n";
+            << " s at dt = " << robot.model.options.dt << " s"
+            << (robot.model.options.precision == engine::Precision::Float ? ", float lanes" : "") << "\n";
   if (res.failed) std::cout << "FAILED: the simulation diverged at t = " << res.failed_time << " s (state frozen)\n";
   std::cout << "COG relative to t = 0:\n   t (s)     x (m)     y (m)\n";
   for (std::size_t k = 0; k < res.cog.size(); ++k)

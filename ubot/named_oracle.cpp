@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "catalogue.hpp"
+#include "precision.hpp"
 
 namespace ubot {
 
@@ -11,6 +12,7 @@ FitnessOracle makeOracle(const OracleChoice& choice) {
       loadModuleDescription(choice.module_file.empty() ? defaultModuleFile() : choice.module_file);
   const double seconds = checkedEpisodeSeconds(choice.seconds, d.episode_seconds, "seconds");
   Robot robot = buildNamedRobot(d, choice.robot);
+  robot.model.options.precision = parsePrecision(choice.precision);
   const ControllerType c = choice.controller.empty() ? robot.config.controller : parseController(choice.controller);
   return FitnessOracle(std::move(robot), c, {seconds, d.sample_period});
 }

@@ -14,9 +14,10 @@ struct OracleChoice {
   std::string controller;             // "": the robot's own
   std::string module_file;            // "": defaultModuleFile()
   std::optional<double> seconds;      // episode length in s; none: the module file's
+  std::string precision = "double";   // the engine's lanes: double or float (precision.hpp)
 };
 
-// InputError naming the choice (robot, controller, module file, seconds) and
+// InputError naming the choice (robot, controller, module file, seconds, precision) and
 // what is allowed; seconds must be in (0, kMaxEpisodeSeconds].
 FitnessOracle makeOracle(const OracleChoice& choice);
 

@@ -45,20 +45,24 @@ def test_one_row_is_a_batch_of_one_with_the_same_bits(worm8):
         assert np.array_equal(worm8.evaluate(list(row)).distance, batch.distance[i : i + 1])
 
 
-@pytest.mark.parametrize("robot,controller,seconds", [("worm-8", "wave", 3), ("four-legged", None, 2)])
-def test_the_same_bits_as_ubot_sim(cli, robot, controller, seconds):
-    o = ubot.Oracle(robot, controller=controller, seconds=seconds)
+@pytest.mark.parametrize(
+    "robot,controller,seconds,precision",
+    [("worm-8", "wave", 3, "double"), ("four-legged", None, 2, "double"), ("worm-8", "wave", 3, "float")],
+)
+def test_the_same_bits_as_ubot_sim(cli, robot, controller, seconds, precision):
+    o = ubot.Oracle(robot, controller=controller, seconds=seconds, precision=precision)
+    assert o.precision == precision
     rng = np.random.default_rng(7)
     lo = np.array([g[1] for g in o.gene_ranges])
     hi = np.array([g[2] for g in o.gene_ranges])
     genes = lo + (hi - lo) * rng.random((2, o.gene_count))
     r = o.evaluate(genes)
     for i, row in enumerate(genes):
-        args = ["sim", "--robot", robot, "--genes", gene_text(row), "--seconds", seconds, "--json"]
+        args = ["sim", "--robot", robot, "--genes", gene_text(row), "--seconds", seconds, "--precision", precision, "--json"]
         if controller:
             args += ["--controller", controller]
         sim = cli(*args, json_output=True)
-        assert sim["controller"] == o.controller
+        assert sim["controller"] == o.controller and sim["precision"] == precision
         assert sim["failed"] == bool(r.failed[i])
         cog = np.array([[c["x"], c["y"]] for c in sim["cog"]])
         assert np.array_equal(cog, r.cog[i])  # every bit
@@ -88,5 +92,7 @@ def test_bad_choices_and_threads_are_value_errors(worm8):
         ubot.Oracle("worm-8", controller="crawl")
     with pytest.raises(ValueError, match="seconds -1: allowed 0 < seconds <= 3600"):
         ubot.Oracle("worm-8", seconds=-1)
+    with pytest.raises(ValueError, match="precision half: allowed double, float"):
+        ubot.Oracle("worm-8", precision="half")
     with pytest.raises(ValueError, match="threads 0: allowed >= 1"):
         worm8.evaluate(WAVE[0], threads=0)

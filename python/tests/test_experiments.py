@@ -48,6 +48,14 @@ def test_pooled_runs_write_the_same_files(tiny, tmp_path):
     assert files(tmp_path / "pooled") == files(base / "py")
 
 
+def test_float_evolution_writes_the_files_of_ubot_evolve_in_float(tmp_path, cli):
+    options = dict(TINY, precision="float")
+    ubot.evolve(out=tmp_path / "py", threads=2, **options)
+    cli("evolve", *cli_options(options), "--out", tmp_path / "cli")
+    assert files(tmp_path / "py") == files(tmp_path / "cli")
+    assert '"precision": "float"' in (tmp_path / "py" / "experiment.json").read_text()
+
+
 def test_evolve_returns_what_read_experiment_reads(tiny):
     base, summary = tiny
     again = ubot.read_experiment(base / "cli")
