@@ -59,7 +59,8 @@ struct BatchState {
   // Persistent contact state of every box vertex: its ground anchor (in W),
   // mode (0 free, 1 sliding, 2 sticking) and last normal force.
   Soa anchor, ground_mode, ground_force;
-  // The spatial momentum about W's origin that the integrator conserves, and
+  // The spatial momentum that the integrator conserves, about W's origin in
+  // double, about the lane's root origin in float (docs/precision.md), and
   // 1 once it is set (the first step takes it from the state).
   Soa momentum, momentum_valid;
   // Per lane: failure (NaN or runaway speed; the lane is then frozen) and the

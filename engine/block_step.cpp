@@ -1,6 +1,7 @@
 #include "block_step.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include "block_contacts.hpp"
 #include "block_dynamics.hpp"
@@ -17,6 +18,11 @@ std::vector<BlockWorkspace>& workspaces(BatchState& s) { return s.scratch_float;
 #else
 std::vector<BlockWorkspace>& workspaces(BatchState& s) { return s.scratch; }
 #endif
+
+// Float carries the momentum about each lane's root origin, not W's: about
+// W's origin its orbital part m p x v, rounded by eps m |p| |v|, would land on
+// the robot's own spin (docs/precision.md). Double keeps W's, and its bits.
+constexpr bool kMomentumAboutRoot = std::is_same_v<Real, float>;
 
 // rad: below this rotation angle sin(theta/2)/theta is taken from its series
 // 1/2 - theta^2/48 (its next term, theta^4/3840, is below 1e-27 there).
@@ -132,16 +138,22 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   if (floating && !stdx::all_of(w.momentum_valid)) {  // a lane's first step: momentum from the state
     computePositions(m, w);
     computeVelocities(m, w);
-    const V6 h0 = spatialMomentumW(m, w);
+    const V6 h0 = kMomentumAboutRoot ? spatialMomentumL(m, w) : spatialMomentumW(m, w);
     for (int k = 0; k < 6; ++k) w.momentum.e[k] = select(w.momentum_valid, w.momentum.e[k], h0.e[k]);
   }
   // Symplectic Euler, positions first: q1 = q0 + h qd0, then qd1 = qd0 + h qdd(q1, qd0).
   // The root twist is (w; v_O), O the root origin, so v_O is the origin's velocity.
-  w.root_p = w.root_p + Lanes(h) * lin(w.root_twist);
+  const V3 step_p = Lanes(h) * lin(w.root_twist);
+  w.root_p = w.root_p + step_p;
   rotateQuat(Lanes(h) * ang(w.root_twist), w.root_quat);
   for (int j = 0; j < m.numJoints(); ++j) w.q[j] += h * w.qd[j];
   computePositions(m, w);
   computeVelocities(m, w);
+  // To the new root origin, n' = n - d x f, by the step the integrator took
+  // (d = h v_O), not by the rounded difference of the positions: rounding
+  // the origin to float moves the robot, not its momentum about itself.
+  if constexpr (kMomentumAboutRoot)
+    w.momentum = spatial(ang(w.momentum) - cross(step_p, lin(w.momentum)), lin(w.momentum));
 
   gravityForces(m, w, f_other);
   blockSelfContacts(m, w, live, f_other);
@@ -195,9 +207,12 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
     // the momentum the new velocities must carry.
     for (int i = 0; i < m.numBodies(); ++i)
       if (w.has_implicit[i]) w.f_ext[i] -= mul(w.implicit_body[i], w.a[i]);
-    w.momentum += Lanes(h) * externalForceW(m, w);
+    w.momentum += Lanes(h) * (kMomentumAboutRoot ? externalForceL(m, w) : externalForceW(m, w));
     computeVelocities(m, w);
-    conserveMomentum(m, w, w.momentum);
+    if constexpr (kMomentumAboutRoot)
+      conserveMomentumL(m, w, w.momentum);
+    else
+      conserveMomentum(m, w, w.momentum);
   }
   w.momentum_valid = Mask(floating);
 

@@ -114,22 +114,34 @@ void gravityForces(const Model& m, const TreeData<T>& t, std::vector<V6<T>>& f) 
 }
 
 template <class T>
-V6<T> spatialMomentumW(const Model& m, const TreeData<T>& t) {
+V6<T> spatialMomentumL(const Model& m, const TreeData<T>& t) {
   V6<T> h = zero6<T>();
   for (int i = 0; i < m.numBodies(); ++i) h += mul(t.I[i], t.v[i]);
+  return h;
+}
+
+template <class T>
+V6<T> spatialMomentumW(const Model& m, const TreeData<T>& t) {
+  const V6<T> h = spatialMomentumL(m, t);
   const V3<T> n = ang(h) + cross(t.origin, lin(h));  // n_W = n_L + origin x f
   return spatial(n, lin(h));
 }
 
 template <class T>
-V6<T> externalForceW(const Model& m, const TreeData<T>& t) {
+V6<T> externalForceL(const Model& m, const TreeData<T>& t) {
   V6<T> f = zero6<T>();
   for (int i = 0; i < m.numBodies(); ++i) f += t.f_ext[i];
+  return f;
+}
+
+template <class T>
+V6<T> externalForceW(const Model& m, const TreeData<T>& t) {
+  const V6<T> f = externalForceL(m, t);
   return spatial(ang(f) + cross(t.origin, lin(f)), lin(f));
 }
 
 template <class T>
-void conserveMomentum(const Model& m, TreeData<T>& t, const V6<T>& momentum) {
+void conserveMomentumL(const Model& m, TreeData<T>& t, const V6<T>& want) {
   M6<T> inertia;
   setZero(inertia);
   V6<T> have = zero6<T>();
@@ -137,9 +149,13 @@ void conserveMomentum(const Model& m, TreeData<T>& t, const V6<T>& momentum) {
     inertia += t.I[i];
     have += mul(t.I[i], t.v[i]);
   }
-  // The momentum wanted, about L's origin.
-  const V6<T> want = spatial(ang(momentum) - cross(t.origin, lin(momentum)), lin(momentum));
   t.root_twist += solveSpd(inertia, want - have);
+}
+
+template <class T>
+void conserveMomentum(const Model& m, TreeData<T>& t, const V6<T>& momentum) {
+  // The momentum wanted, about L's origin.
+  conserveMomentumL(m, t, spatial(ang(momentum) - cross(t.origin, lin(momentum)), lin(momentum)));
 }
 
 void setState(TreeState<double>& x, const RobotState& s) {
@@ -173,6 +189,9 @@ RobotState robotState(const TreeState<double>& x) {
   template void computeVelocities(const Model&, TreeData<T>&);                                    \
   template void gravityForces(const Model&, const TreeData<T>&, std::vector<V6<T>>&);    \
   template V6<T> spatialMomentumW(const Model&, const TreeData<T>&);                     \
+  template V6<T> spatialMomentumL(const Model&, const TreeData<T>&);                     \
+  template V6<T> externalForceL(const Model&, const TreeData<T>&);                       \
+  template void conserveMomentumL(const Model&, TreeData<T>&, const V6<T>&);            \
   template V6<T> externalForceW(const Model&, const TreeData<T>&);                       \
   template void conserveMomentum(const Model&, TreeData<T>&, const V6<T>&);
 UBOT_TREE_KINEMATICS(double)

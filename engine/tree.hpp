@@ -82,16 +82,22 @@ template <class T>
 void articulatedForces(const Model& m, TreeData<T>& t);
 
 // Spatial momentum about W's origin, and the total external force f_ext
-// about it.
+// about it; the L forms are about L's origin (the root origin).
 template <class T>
 algebra::V6<T> spatialMomentumW(const Model& m, const TreeData<T>& t);
 template <class T>
 algebra::V6<T> externalForceW(const Model& m, const TreeData<T>& t);
+template <class T>
+algebra::V6<T> spatialMomentumL(const Model& m, const TreeData<T>& t);
+template <class T>
+algebra::V6<T> externalForceL(const Model& m, const TreeData<T>& t);
 
-// Moves the root twist so that the robot's momentum about W's origin is
-// `momentum` (the velocities must be computed).
+// Moves the root twist so that the robot's momentum about W's origin (L's
+// origin for the L form) is `momentum` (the velocities must be computed).
 template <class T>
 void conserveMomentum(const Model& m, TreeData<T>& t, const algebra::V6<T>& momentum);
+template <class T>
+void conserveMomentumL(const Model& m, TreeData<T>& t, const algebra::V6<T>& momentum);
 
 // A RobotState as a tree's state, and back.
 void setState(TreeState<double>& x, const RobotState& s);

@@ -40,11 +40,11 @@ TEST_P(FreeFall, MatchesSemiImplicitEulerAndTheParabola) {
   EXPECT_NEAR(x.p.x(), t, p_tol);
   EXPECT_NEAR(x.v.z(), -g * t, v_tol);
   // Torque-free symmetric top (a cube): the angular velocity is constant. In
-  // float it is not, to the order of the momentum the step carries about W's
-  // origin: its orbital part m |p x v| rounds by eps m |p| |v| a step, and
-  // that error lands on the spin I w (I = m s^2 / 6): n eps m |p||v| / I.
-  const double I = 0.3 * 0.08 * 0.08 / 6, orbital = 0.3 * std::sqrt(2.0) * 1.0;  // |p| <= sqrt(2) m, |v| ~ 1 m/s
-  EXPECT_LT((x.w - Vec3(1, 2, 3)).norm(), tol(1e-9, n * kFloatEps * orbital / I));
+  // float, to n roundings of |w| < 4 rad/s: float carries the momentum about
+  // the root origin, so no orbital term m p x v (0.3 here, against the spin's
+  // 1e-3) rounds onto the spin (docs/precision.md).
+  std::printf("free fall 1 s: |w - w0| = %.3g rad/s\n", (x.w - Vec3(1, 2, 3)).norm());
+  EXPECT_LT((x.w - Vec3(1, 2, 3)).norm(), tol(1e-9, n * kFloatEps * 4.0));
 }
 
 TEST_P(Pendulum, SmallAnglePeriod) {
