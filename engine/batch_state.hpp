@@ -3,6 +3,7 @@
 // form: row k of a field holds that quantity for every lane (robot index
 // innermost), so one SIMD lane is one robot. It also owns the step's scratch.
 #include <cstdint>
+#include <new>
 #include <type_traits>
 #include <vector>
 
@@ -12,14 +13,35 @@
 
 namespace engine {
 
-// rows x lanes doubles, lane index innermost.
+// Storage on cache-line boundaries.
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlign); }
+  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+};
+// Per-lane values that blocks write lane by lane: each block's lanes start
+// on a cache line of their own.
+template <class T>
+using LaneVector = std::vector<T, CacheLineAllocator<T>>;
+
+// rows x lanes doubles, lane index innermost. Each row starts on a cache
+// line and is padded to a whole number of float blocks, so that two blocks
+// stepped on two threads never write the same cache line (false sharing
+// cost a 2-block batch most of its second thread).
 class Soa {
  public:
-  Soa(int rows, int lanes) : rows_(rows), lanes_(lanes), data_(static_cast<std::size_t>(rows) * lanes, 0.0) {}
-  double& operator()(int row, int lane) { return data_[static_cast<std::size_t>(row) * lanes_ + lane]; }
-  double operator()(int row, int lane) const { return data_[static_cast<std::size_t>(row) * lanes_ + lane]; }
-  double* row(int r) { return data_.data() + static_cast<std::size_t>(r) * lanes_; }
-  const double* row(int r) const { return data_.data() + static_cast<std::size_t>(r) * lanes_; }
+  Soa(int rows, int lanes)
+      : rows_(rows), stride_(paddedLanes(lanes)), data_(static_cast<std::size_t>(rows) * stride_, 0.0) {}
+  double& operator()(int row, int lane) { return data_[static_cast<std::size_t>(row) * stride_ + lane]; }
+  double operator()(int row, int lane) const { return data_[static_cast<std::size_t>(row) * stride_ + lane]; }
+  double* row(int r) { return data_.data() + static_cast<std::size_t>(r) * stride_; }
+  const double* row(int r) const { return data_.data() + static_cast<std::size_t>(r) * stride_; }
   int rows() const { return rows_; }
 
   // Row r of lanes [first, first + count): T = double reads lane `first`
@@ -42,8 +64,12 @@ class Soa {
   }
 
  private:
-  int rows_, lanes_;
-  std::vector<double> data_;
+  static int paddedLanes(int lanes) {
+    const int w = lanes::kFloatWidth;
+    return (lanes + w - 1) / w * w;
+  }
+  int rows_, stride_;
+  LaneVector<double> data_;
 };
 
 struct BatchState {
@@ -65,9 +91,9 @@ struct BatchState {
   Soa momentum, momentum_valid;
   // Per lane: failure (NaN or runaway speed; the lane is then frozen) and the
   // step it happened at, and the running count of ground + self contact points.
-  std::vector<std::uint8_t> failed;
-  std::vector<long> failed_step;
-  std::vector<double> contact_points;
+  LaneVector<std::uint8_t> failed;
+  LaneVector<long> failed_step;
+  LaneVector<double> contact_points;
   // Scratch for the step, one workspace per block of blockWidth() lanes
   // (one SIMD lane each; blocks run in parallel), in the model's precision:
   // `scratch` for double, `scratch_float` for float, the other one empty.
