@@ -46,23 +46,27 @@ bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-TEST(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {
-  const ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
+class Determinism : public BothPrecisions {};
+
+TEST_P(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {
+  ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
+  r.model = inPrecision(r.model);
   const int per_lane = r.model.numJoints() + 7, steps = 1500;
-  std::vector<int> nine{0, 1, 2, 3, 4, 5, 6, 7, 8};  // three blocks of lanes
+  std::vector<int> three_blocks(2 * BatchState::blockWidth(GetParam()) + 1);  // the last one padded
+  for (int l = 0; l < static_cast<int>(three_blocks.size()); ++l) three_blocks[l] = l;
   std::vector<double> one_thread, two_threads;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-    one_thread = run(r, nine, steps);
+    one_thread = run(r, three_blocks, steps);
   }
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-    two_threads = run(r, nine, steps);
+    two_threads = run(r, three_blocks, steps);
   }
   EXPECT_TRUE(sameBits(one_thread, two_threads)) << "1 thread vs 2 threads";
   // Robot 5 alone, and robot 5 as lane 0 of a batch with other robots.
   const std::vector<double> alone = run(r, {5}, steps);
-  EXPECT_TRUE(sameBits(lane(two_threads, 5, per_lane), alone)) << "lane 5 of 9 vs alone";
+  EXPECT_TRUE(sameBits(lane(two_threads, 5, per_lane), alone)) << "lane 5 of three blocks vs alone";
   const std::vector<double> mixed = run(r, {5, 8, 2}, steps);
   EXPECT_TRUE(sameBits(lane(mixed, 0, per_lane), alone)) << "lane 0 of another batch vs alone";
   // Robot 5 as lane 37 of 64 (the lanes of other blocks, a full batch).
@@ -74,6 +78,8 @@ TEST(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {
   // And the lanes really differ: the test would notice a mix-up.
   EXPECT_FALSE(sameBits(lane(two_threads, 4, per_lane), alone));
 }
+
+UBOT_IN_BOTH_PRECISIONS(Determinism);
 
 }  // namespace
 

@@ -7,7 +7,8 @@
 // The values belong to one build configuration (recorded with GCC 12,
 // -ffp-contract=off, 8 lanes, with and without -march=native on an AVX-512
 // machine; docs/engine.md, "Determinism"): on another one the test reports
-// the values it got. UBOT_PRINT_GOLDEN=1 prints every case's
+// the values it got. The float cases pin the float lanes (16 per block,
+// recorded with -march=native on AVX-512). UBOT_PRINT_GOLDEN=1 prints every case's
 // values as C++ literals (shortest round-trip decimals), to paste below.
 #include <gtest/gtest.h>
 
@@ -55,8 +56,11 @@ const ubot::ModuleDescription& desc() {
 }
 
 // Every lane's distance, COG samples and mean contact count.
-std::vector<double> oracleValues(const std::string& robot, ubot::ControllerType c, const std::vector<double>& genes) {
-  const ubot::FitnessOracle o(ubot::buildNamedRobot(desc(), robot), c, {10.0, 1.0});
+std::vector<double> oracleValues(const std::string& robot, ubot::ControllerType c, const std::vector<double>& genes,
+                                 engine::Precision precision = engine::Precision::Double) {
+  ubot::Robot r = ubot::buildNamedRobot(desc(), robot);
+  r.model.options.precision = precision;
+  const ubot::FitnessOracle o(std::move(r), c, {10.0, 1.0});
   const int count = static_cast<int>(genes.size()) / o.geneCount();
   std::vector<double> out;
   for (const ubot::BehaviourRecord& r : o.evaluate(genes, count)) {
@@ -188,6 +192,34 @@ const std::vector<double> kFinalStateOfTwoWorms = {  // final state of two worm-
    -0.18912784679246167, 0.11489344736633483,
 };
 
+const std::vector<double> kWorm8WaveInFloat = {  // worm-8 wave in float
+   0.9208049618052259, -0.13293088927720953, -3.306632521082803e-05, -0.243966200945417,
+   -0.00030486636654500354, -0.24797357292252076, -0.00047279209775428154, -0.38709248246733385,
+   -0.0004723744656127271, -0.49785250166603345, -0.000712440292390661, -0.5861033705439803,
+   -0.0008220933015397761, -0.6801374874081397, -0.0012478187686320314, -0.753160956162675,
+   -0.001444556998107339, -0.8418407719969231, -0.002035715718462989, -0.9208016538910835,
+   -0.0024681727186001397, 7.1749, 0, 1.2102146969112801,
+   0.0951823220118948, 1.1717250618330745e-05, 0.21928544613624823, 0.00010305360306686534,
+   0.34347355975544536, 0.00013218610804357166, 0.4675320420071343, 0.00024031623185655985,
+   0.5908291631297506, 0.00041612343430384426, 0.714878299978974, 0.0007453581320022236,
+   0.8391327858875184, 0.0008682411772578195, 0.9623068585277563, 0.0009222985504418077,
+   1.0867777958151912, 0.0010876117228801438, 1.2102142085483831, 0.0010872201582283346,
+   5.7654, 0, 0.0019566196463522705, 0.005042255773160087,
+   -6.054264170123287e-07, 0.0033351895954715216, 3.6240275437986682e-06, 0.002107293327364146,
+   -0.00018268403577025494, 0.002050925607635201, -0.00028100180945911434, 0.0010293867092304732,
+   -0.000330350924920248, 0.0005589869384570179, -0.00039574209077588977, -0.0002180046358751797,
+   -0.0004793644923766885, -0.000628022264996364, -0.0005460660711025919, -0.0012271087345875342,
+   -0.000576070468272153, -0.0018594392590707276, -0.0006089713312777442, 26.2294,
+   0,
+};
+const std::vector<double> kSeventeenLanesInFloat = {  // seventeen lanes of worm-8 two-joint-wave in float
+   0.6781791871736752, 1.4664217912057873, 0.22560015744527467, 0.25902604198920715,
+   1.071987700620947, 0.9697346922877719, 0.6472425022717331, 0.8962889206936369,
+   1.1335872467571082, 0.23321675878325737, 0.23354123863663864, 1.9531765935300853,
+   0.6492351995602843, 0.059891494650335, 1.6347950073917752, 0.05267882550846752,
+   0.4600029027301512,
+};
+
 }  // namespace
 
 TEST(GoldenBits, Worm8Wave) {
@@ -235,4 +267,23 @@ TEST(GoldenBits, FinalStateOfTwoWorms) {
                       if (s.steps == steps) last = finalStates(s, r.model);
                     });
   expectGolden("final state of two worm-8s", last, kFinalStateOfTwoWorms);
+}
+
+// Float lanes: the wave case, and seventeen robots (two float blocks, the
+// last padded), every lane's distance.
+TEST(GoldenBits, Worm8WaveInFloat) {
+  expectGolden("worm-8 wave in float", oracleValues("worm-8", ubot::ControllerType::Wave,
+                                                    {-0.3, 1.2, 0.9, 0.2, 0.8, -1.5, 0.6, 0.4, 2.5},
+                                                    engine::Precision::Float),
+               kWorm8WaveInFloat);
+}
+
+TEST(GoldenBits, SeventeenLanesInFloat) {
+  ubot::Robot r = ubot::buildNamedRobot(desc(), "worm-8");
+  r.model.options.precision = engine::Precision::Float;
+  const ubot::FitnessOracle o(r, ubot::ControllerType::TwoJointWave, {10.0, 1.0});
+  std::vector<double> distances;
+  for (const ubot::BehaviourRecord& rec : o.evaluate(spreadGenes(o.geneRanges(), 17), 17))
+    distances.push_back(rec.distance);
+  expectGolden("seventeen lanes of worm-8 two-joint-wave in float", distances, kSeventeenLanesInFloat);
 }
