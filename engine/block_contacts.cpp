@@ -86,7 +86,7 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
     constexpr double kMargin = 1e-9;
     const double radius = box.half.norm();
     const Lanes reach = h * (norm(pointVelocity(w.v[i], centre)) + norm(ang(w.v[i])) * radius) + kMargin;
-    const Lanes centre_depth = o.ground_offset - dot(n, centre + w.origin);
+    const Lanes centre_depth = w.ground_offset - dot(n, centre + w.origin);
     if (stdx::all_of(centre_depth + radius + reach < 0.0)) {
       for (int k = 0; k < 8; ++k) clearPoint(w.ground_points[8 * b + k]);
       continue;
@@ -106,7 +106,7 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       }
       const V3 x = centre + mul(R, boxCorner(box.half, k));  // in L
       const V3 xw = x + w.origin;
-      const Lanes depth = o.ground_offset - dot(n, xw);
+      const Lanes depth = w.ground_offset - dot(n, xw);
       const V3 vel = pointVelocity(w.v[i], x);
       const Lanes vn = dot(n, vel);
       const V3 vt = tangential(n, vel);

@@ -24,6 +24,17 @@ std::vector<BlockWorkspace>& workspaces(BatchState& s) { return s.scratch; }
 // the robot's own spin (docs/precision.md). Double keeps W's, and its bits.
 constexpr bool kMomentumAboutRoot = std::is_same_v<Real, float>;
 
+// Float keeps its positions small: the root position and the ground anchors
+// enter the block relative to the lane's root origin at the start of the
+// step, a double kept beside it (LaneOrigin), and the ground plane is moved
+// to match; absolute positions rounded to float would carry ulp(|x|) of
+// noise into the stiff ground springs (docs/precision.md). Double works in W.
+constexpr bool kRelativePositions = std::is_same_v<Real, float>;
+using Wide = stdx::fixed_size_simd<double, kLaneWidth>;
+struct LaneOrigin {
+  Wide e[3];
+};
+
 // rad: below this rotation angle sin(theta/2)/theta is taken from its series
 // 1/2 - theta^2/48 (its next term, theta^4/3840, is below 1e-27 there).
 constexpr double kSeriesAngle = 1e-6;
@@ -50,8 +61,17 @@ void rotateQuat(const V3& r, Lanes q[4]) {
 // Moves a block of the batch into lanes (BatchState::read, Soa::load) and
 // back. The padding lanes of the last block repeat its first lane; they are
 // stepped and thrown away.
-void gather(const Model& m, const BatchState& s, int first, int count, BlockWorkspace& w) {
+#ifdef UBOT_FLOAT_LANES
+Lanes narrow(const Wide& x) { return stdx::static_simd_cast<Lanes::Base>(x); }
+Wide widen(const Lanes& x) { return stdx::static_simd_cast<Wide>(x.base()); }
+#else
+Lanes narrow(const Wide& x) { return x; }
+Wide widen(const Lanes& x) { return x; }
+#endif
+
+void gather(const Model& m, const BatchState& s, int first, int count, BlockWorkspace& w, LaneOrigin& origin) {
   s.read(first, count, w);
+  w.ground_offset = m.options.ground_offset;
   for (int k = 0; k < 6; ++k) w.momentum.e[k] = s.momentum.load<Lanes>(k, first, count);
   w.momentum_valid = s.momentum_valid.load<Lanes>(0, first, count) > 0.0;
   for (int j = 0; j < m.numJoints(); ++j) {
@@ -63,11 +83,22 @@ void gather(const Model& m, const BatchState& s, int first, int count, BlockWork
     w.ground_mode[r] = s.ground_mode.load<Lanes>(r, first, count);
     w.ground_force[r] = s.ground_force.load<Lanes>(r, first, count);
   }
+  if constexpr (kRelativePositions) {
+    for (int k = 0; k < 3; ++k) {
+      origin.e[k] = s.root_p.load<Wide>(k, first, count);
+      w.root_p.e[k] = 0.0;
+    }
+    for (int r = 0; r < m.numGroundPoints(); ++r)
+      for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = narrow(s.anchor.load<Wide>(3 * r + k, first, count) - origin.e[k]);
+    const Vec3& n = m.options.ground_normal;
+    w.ground_offset = narrow(m.options.ground_offset - (n.x() * origin.e[0] + n.y() * origin.e[1] + n.z() * origin.e[2]));
+  }
 }
 
 // A masked store: a full block writes its kept lanes in one instruction; the
 // last, short block lane by lane (its row may end before the register does).
-void storeRow(Soa& a, int row, int first, const Mask& keep, bool full, const Lanes& x) {
+template <class X>
+void storeRow(Soa& a, int row, int first, const typename X::mask_type& keep, bool full, const X& x) {
   double* p = a.row(row) + first;
   if (full) {
     // An unmasked store where every lane is kept: float lanes then convert
@@ -82,13 +113,22 @@ void storeRow(Soa& a, int row, int first, const Mask& keep, bool full, const Lan
     if (keep[l]) p[l] = x[l];
 }
 
-void scatter(const Model& m, const BlockWorkspace& w, int first, int count, const bool keep[], BatchState& s) {
+void scatter(const Model& m, const BlockWorkspace& w, int first, int count, const bool keep[], const LaneOrigin& origin,
+             BatchState& s) {
   Mask keep_mask(false);
-  for (int l = 0; l < kLaneWidth; ++l) keep_mask[l] = keep[l];
+  Wide::mask_type keep_wide(false);
+  for (int l = 0; l < kLaneWidth; ++l) keep_mask[l] = keep_wide[l] = keep[l];
   const bool full = count == kLaneWidth;
   const auto store = [&](Soa& a, int row, const Lanes& x) { storeRow(a, row, first, keep_mask, full, x); };
+  // A position, back in W (float: plus the lane's origin, in double).
+  const auto storePosition = [&](Soa& a, int row, const Lanes& x, int k) {
+    if constexpr (kRelativePositions)
+      storeRow(a, row, first, keep_wide, full, Wide(origin.e[k] + widen(x)));
+    else
+      store(a, row, x);
+  };
   for (int k = 0; k < 3; ++k) {
-    store(s.root_p, k, w.root_p.e[k]);
+    storePosition(s.root_p, k, w.root_p.e[k], k);
     store(s.root_w, k, w.root_twist.e[k]);
     store(s.root_v, k, w.root_twist.e[3 + k]);
   }
@@ -100,7 +140,7 @@ void scatter(const Model& m, const BlockWorkspace& w, int first, int count, cons
     store(s.qd, j, w.qd[j]);
   }
   for (int r = 0; r < m.numGroundPoints(); ++r) {
-    for (int k = 0; k < 3; ++k) store(s.anchor, 3 * r + k, w.anchor[r].e[k]);
+    for (int k = 0; k < 3; ++k) storePosition(s.anchor, 3 * r + k, w.anchor[r].e[k], k);
     store(s.ground_mode, r, w.ground_mode[r]);
     store(s.ground_force, r, w.ground_force[r]);
   }
@@ -130,7 +170,8 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   const int first = block * kLaneWidth, count = std::min(kLaneWidth, s.lanes - first);
   bool live[kLaneWidth];
   for (int l = 0; l < kLaneWidth; ++l) live[l] = l < count && !s.failed[first + l];
-  gather(m, s, first, count, w);
+  LaneOrigin origin;
+  gather(m, s, first, count, w, origin);
   const double h = m.options.dt;
   const bool floating = !m.options.fixed_base;
   std::vector<V6>& f_other = w.f_other;
@@ -228,7 +269,7 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
     }
     s.contact_points[first + l] += ground_points[l] + w.contacts[l];
   }
-  scatter(m, w, first, count, keep, s);
+  scatter(m, w, first, count, keep, origin, s);
 }
 
 }  // namespace engine

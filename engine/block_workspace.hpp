@@ -53,14 +53,19 @@ struct BlockWorkspaceT : TreeData<L> {
   // Per joint: servo target and given torque (inputs), and the limit
   // switched on by a later pass (+1 upper, -1 lower, 0).
   std::vector<L> target, torque_input, limit_force;
-  // Per box vertex: the persistent contact state (anchor in W, mode 0 free /
-  // 1 sliding / 2 sticking, last normal force) and this step's contact.
+  // Per box vertex: the persistent contact state (the anchor, in W or, in
+  // float, from the lane's root origin; mode 0 free / 1 sliding / 2
+  // sticking; the last normal force) and this step's contact.
   struct GroundPoint {
     Mask touching, sticking, must_slide;
-    V3 x, on_plane, anchor, ft;  // point in L; projection, anchor in W; explicit friction
+    V3 x, on_plane, anchor, ft;  // point in L; projection, anchor as `anchor`; explicit friction
     L fn;                       // explicit normal force
   };
   std::vector<V3> anchor;
+  // The ground plane's offset along its normal, in the frame the block's
+  // positions (root position, anchors) are given in: W in double, W moved to
+  // each lane's root origin in float (block_step.cpp).
+  L ground_offset;
   std::vector<L> ground_mode, ground_force;
   std::vector<GroundPoint> ground_points;
   // Per body: 1 when one of its vertices was found beyond the friction cone

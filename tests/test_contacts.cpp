@@ -64,6 +64,21 @@ TEST_P(GroundContact, RestingPenetrationUnderOneMillimetre) {
   EXPECT_LT(sim.state().v.norm(), tol(1e-6, 4 * k * ulp_z * m.options.dt / 0.3));
 }
 
+// Far from W's origin a box rests as quietly as at it: float's positions
+// enter the block relative to the lane's root origin (docs/precision.md), so
+// their rounding is that of the 4-cm height, not of 12 m.
+TEST_P(GroundContact, RestsAsQuietlyTwelveMetresFromTheOrigin) {
+  const Model m = freeBox(options());
+  Sim sim(m, boxAt(m, Vec3(10, -7, 0.04)));
+  for (int k = 0; k < 2000; ++k) sim.step();
+  const double penetration = -lowestVertex(sim);
+  std::printf("resting at (10, -7): penetration %.4g mm, speed %.3g m/s\n", penetration * 1e3, sim.state().v.norm());
+  EXPECT_NEAR(penetration, 0.3 * kG / (4 * m.options.contact.stiffness), 1e-7);
+  const double k = m.options.contact.stiffness, ulp_z = 2 * kFloatEps * 0.04;
+  EXPECT_LT(sim.state().v.norm(), tol(1e-6, 4 * k * ulp_z * m.options.dt / 0.3));
+  EXPECT_LT((sim.state().p.head<2>() - Eigen::Vector2d(10, -7)).norm(), 1e-6);  // and it stays put
+}
+
 TEST_P(GroundContact, StaticFrictionHoldsOnA20DegreeIncline) {
   Options o = options();
   const double a = 20.0 * std::numbers::pi / 180.0;
