@@ -13,13 +13,14 @@ BatchState::BatchState(const Model& m, int n)
   if (n < 1) throw std::invalid_argument("batch: needs at least one lane");
   for (int l = 0; l < n; ++l) root_quat(0, l) = 1.0;
   const int width = blockWidth(), blocks = (n + width - 1) / width;
-  if (precision == Precision::Float) {
-    scratch_float.reserve(blocks);
-    for (int b = 0; b < blocks; ++b) scratch_float.emplace_back(m);
-  } else {
-    scratch.reserve(blocks);
-    for (int b = 0; b < blocks; ++b) scratch.emplace_back(m);
-  }
+  const auto make = [&](auto& workspaces) {
+    workspaces.reserve(blocks);
+    for (int b = 0; b < blocks; ++b) workspaces.emplace_back(m);
+  };
+  if (precision == Precision::Float)
+    make(scratch_float);
+  else
+    make(scratch);
 }
 
 template <class T>

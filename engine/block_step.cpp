@@ -58,9 +58,6 @@ void rotateQuat(const V3& r, Lanes q[4]) {
   q[3] = z * inv;
 }
 
-// Moves a block of the batch into lanes (BatchState::read, Soa::load) and
-// back. The padding lanes of the last block repeat its first lane; they are
-// stepped and thrown away.
 #ifdef UBOT_FLOAT_LANES
 Lanes narrow(const Wide& x) { return stdx::static_simd_cast<Lanes::Base>(x); }
 Wide widen(const Lanes& x) { return stdx::static_simd_cast<Wide>(x.base()); }
@@ -69,9 +66,27 @@ Lanes narrow(const Wide& x) { return x; }
 Wide widen(const Lanes& x) { return x; }
 #endif
 
+// Moves a block of the batch into lanes (BatchState::read, Soa::load) and
+// back. The padding lanes of the last block repeat its first lane; they are
+// stepped and thrown away.
 void gather(const Model& m, const BatchState& s, int first, int count, BlockWorkspace& w, LaneOrigin& origin) {
   s.read(first, count, w);
   w.ground_offset = m.options.ground_offset;
+  if constexpr (kRelativePositions) {
+    for (int k = 0; k < 3; ++k) {
+      origin.e[k] = s.root_p.load<Wide>(k, first, count);
+      w.root_p.e[k] = 0.0;
+    }
+    const Vec3& n = m.options.ground_normal;
+    w.ground_offset = narrow(m.options.ground_offset - (n.x() * origin.e[0] + n.y() * origin.e[1] + n.z() * origin.e[2]));
+  }
+  // A position from W (float: less the lane's origin, in double).
+  const auto position = [&](const Soa& a, int row, int k) {
+    if constexpr (kRelativePositions)
+      return narrow(a.load<Wide>(row, first, count) - origin.e[k]);
+    else
+      return a.load<Lanes>(row, first, count);
+  };
   for (int k = 0; k < 6; ++k) w.momentum.e[k] = s.momentum.load<Lanes>(k, first, count);
   w.momentum_valid = s.momentum_valid.load<Lanes>(0, first, count) > 0.0;
   for (int j = 0; j < m.numJoints(); ++j) {
@@ -79,34 +94,25 @@ void gather(const Model& m, const BatchState& s, int first, int count, BlockWork
     w.torque_input[j] = s.torque.load<Lanes>(j, first, count);
   }
   for (int r = 0; r < m.numGroundPoints(); ++r) {
-    for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = s.anchor.load<Lanes>(3 * r + k, first, count);
+    for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = position(s.anchor, 3 * r + k, k);
     w.ground_mode[r] = s.ground_mode.load<Lanes>(r, first, count);
     w.ground_force[r] = s.ground_force.load<Lanes>(r, first, count);
   }
-  if constexpr (kRelativePositions) {
-    for (int k = 0; k < 3; ++k) {
-      origin.e[k] = s.root_p.load<Wide>(k, first, count);
-      w.root_p.e[k] = 0.0;
-    }
-    for (int r = 0; r < m.numGroundPoints(); ++r)
-      for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = narrow(s.anchor.load<Wide>(3 * r + k, first, count) - origin.e[k]);
-    const Vec3& n = m.options.ground_normal;
-    w.ground_offset = narrow(m.options.ground_offset - (n.x() * origin.e[0] + n.y() * origin.e[1] + n.z() * origin.e[2]));
-  }
 }
 
-// A masked store: a full block writes its kept lanes in one instruction; the
-// last, short block lane by lane (its row may end before the register does).
+// A masked store: a full block writes its kept lanes in one instruction (an
+// unmasked one when every lane is kept: float lanes then convert in
+// registers, not element by element); the last, short block lane by lane.
+enum class Stored { AllLanes, KeptLanes, LaneByLane };
 template <class X>
-void storeRow(Soa& a, int row, int first, const typename X::mask_type& keep, bool full, const X& x) {
+void storeRow(Soa& a, int row, int first, const typename X::mask_type& keep, Stored how, const X& x) {
   double* p = a.row(row) + first;
-  if (full) {
-    // An unmasked store where every lane is kept: float lanes then convert
-    // in registers instead of element by element.
-    if (stdx::all_of(keep))
-      x.copy_to(p, stdx::element_aligned);
-    else
-      stdx::where(keep, x).copy_to(p, stdx::element_aligned);
+  if (how == Stored::AllLanes) {
+    x.copy_to(p, stdx::element_aligned);
+    return;
+  }
+  if (how == Stored::KeptLanes) {
+    stdx::where(keep, x).copy_to(p, stdx::element_aligned);
     return;
   }
   for (int l = 0; l < kLaneWidth; ++l)
@@ -118,12 +124,14 @@ void scatter(const Model& m, const BlockWorkspace& w, int first, int count, cons
   Mask keep_mask(false);
   Wide::mask_type keep_wide(false);
   for (int l = 0; l < kLaneWidth; ++l) keep_mask[l] = keep_wide[l] = keep[l];
-  const bool full = count == kLaneWidth;
-  const auto store = [&](Soa& a, int row, const Lanes& x) { storeRow(a, row, first, keep_mask, full, x); };
+  const Stored how = count != kLaneWidth         ? Stored::LaneByLane
+                     : stdx::all_of(keep_mask) ? Stored::AllLanes
+                                               : Stored::KeptLanes;
+  const auto store = [&](Soa& a, int row, const Lanes& x) { storeRow(a, row, first, keep_mask, how, x); };
   // A position, back in W (float: plus the lane's origin, in double).
   const auto storePosition = [&](Soa& a, int row, const Lanes& x, int k) {
     if constexpr (kRelativePositions)
-      storeRow(a, row, first, keep_wide, full, Wide(origin.e[k] + widen(x)));
+      storeRow(a, row, first, keep_wide, how, Wide(origin.e[k] + widen(x)));
     else
       store(a, row, x);
   };
