@@ -13,12 +13,19 @@ pybind11_add_module(ubot_python MODULE
   interruptible.cpp
 )
 set_target_properties(ubot_python PROPERTIES OUTPUT_NAME ubot LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python")
-target_link_libraries(ubot_python PRIVATE ubot_robots ubot_search TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(ubot_python PRIVATE ubot_robots ubot_search ubot_bench_peers TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_definitions(ubot_python PRIVATE UBOT_VERSION="${PROJECT_VERSION}")
 
 # A shared object can only take in position-independent code. Without
 # semantic interposition the compiler inlines as it does for the executables.
-set_target_properties(ubot_engine ubot_engine_float_blocks ubot_search ubot_robots PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The peers come along for Oracle(engine="mujoco"|"bullet").
+set_target_properties(ubot_engine ubot_engine_float_blocks ubot_search ubot_robots ubot_bench_core ubot_bench_peers
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(peer ubot_peer_mujoco ubot_peer_bullet)
+  if(TARGET ${peer})
+    set_target_properties(${peer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+endforeach()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   foreach(library ubot_engine ubot_search ubot_robots)
     target_compile_options(${library} PRIVATE -fno-semantic-interposition)

@@ -83,7 +83,8 @@ void bindExperiments(py::module_& m) {
       "agree with it). Options left None take the command line's defaults:\n  " + defaultsText() + ";\n"
       "  controller: the robot's; k, radius, novelty_generations: the algorithm's; seconds: the module file's;\n"
       "  module_file: the default one; threads: every core; pool_runs and concurrent_runs: as ubot evolve's;\n"
-      "  precision: \"double\" (or \"float\": the engine's float lanes).\n"
+      "  precision: \"double\" (or \"float\": the engine's float lanes); engine: \"ubot\" (or a reference\n"
+      "  engine, \"mujoco\" or \"bullet\": the same experiment with another oracle).\n"
       "The GIL is released; Ctrl-C stops after the generations in progress, everything saved, and raises\n"
       "KeyboardInterrupt. Returns read_experiment(dir, top).";
   m.def(
@@ -96,7 +97,7 @@ void bindExperiments(py::module_& m) {
          std::optional<double> radius, std::optional<long> novelty_generations, std::optional<double> seconds,
          std::optional<std::filesystem::path> module_file, std::optional<int> threads,
          std::optional<int> concurrent_runs, std::optional<int> pool_runs, std::optional<std::string> precision,
-         std::size_t top) {
+         std::optional<std::string> engine, std::size_t top) {
         ubot::EvolveOptions o;
         const auto str = [](const std::optional<std::filesystem::path>& p) {
           return p ? std::optional<std::string>(p->string()) : std::nullopt;
@@ -120,6 +121,7 @@ void bindExperiments(py::module_& m) {
         give(o, concurrent_runs, o.concurrent_runs, "concurrent-runs");
         give(o, pool_runs, o.pool_runs, "pool-runs");
         give(o, precision, o.precision, "precision");
+        give(o, engine, o.engine, "engine");
         std::string dir;
         runInterruptibly([&](const std::atomic<bool>& stop) {
           ubot::Evolution evolution(o);
@@ -136,7 +138,8 @@ void bindExperiments(py::module_& m) {
       py::arg("seed") = py::none(), py::arg("k") = py::none(), py::arg("radius") = py::none(),
       py::arg("novelty_generations") = py::none(), py::arg("seconds") = py::none(),
       py::arg("module_file") = py::none(), py::arg("threads") = py::none(), py::arg("concurrent_runs") = py::none(),
-      py::arg("pool_runs") = py::none(), py::arg("precision") = py::none(), py::arg("top") = 20,
+      py::arg("pool_runs") = py::none(), py::arg("precision") = py::none(), py::arg("engine") = py::none(),
+      py::arg("top") = 20,
       evolve_doc.c_str());
 }
 

@@ -4,9 +4,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "bench/peers/peer_oracle.hpp"
 #include "bindings.hpp"
 #include "search/file_io.hpp"
 #include "ubot/catalogue.hpp"
+#include "ubot/episode_engine.hpp"
 
 #ifndef UBOT_VERSION
 #define UBOT_VERSION "unknown"
@@ -22,6 +24,10 @@ PYBIND11_MODULE(ubot, m) {
   py::register_exception<ubot::search::WriteError>(m, "WriteError", PyExc_OSError);
   m.def("catalogue", &ubot::catalogueNames,
         "The catalogue's configuration names (worm-1 .. worm-32 are generated besides these).");
+  bench::registerPeerEpisodeEngines();  // Oracle(engine="mujoco"|"bullet")
+  m.def("engines", &ubot::episodeEngineNames,
+        "The simulators an Oracle or evolve can run on: 'ubot', then the reference engines ('mujoco', "
+        "'bullet'; one not built into this module says so when asked for).");
   py::class_<ubot::FitnessOracle> oracle = ubot_python::bindOracle(m);
   ubot_python::bindGaits(m, oracle);
   ubot_python::bindExperiments(m);

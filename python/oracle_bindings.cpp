@@ -65,7 +65,7 @@ py::list geneRangeList(const ubot::FitnessOracle& o) {
 
 constexpr const char* kOracleDoc = R"(The fitness oracle of one robot and controller (docs/api.md).
 
-Oracle(robot, controller=None, module=None, seconds=None, precision="double")
+Oracle(robot, controller=None, module=None, seconds=None, precision="double", engine="ubot")
   robot       a catalogue name (worm-1 .. worm-32, snake-like, four-legged, ...) or a
               configuration file's path
   controller  "independent", "wave" or "two-joint-wave"; None: the robot's own
@@ -73,6 +73,9 @@ Oracle(robot, controller=None, module=None, seconds=None, precision="double")
   seconds     episode length in s; None: the module file's (10)
   precision   the engine's lanes: "double", or "float" (twice the robots per SIMD
               register; its fidelity: ubot bench --fidelity)
+  engine      the simulator: "ubot", or a reference engine ("mujoco", "bullet"; see
+              ubot.engines()) to re-check a result with the same genes, servo law and
+              COG samples: much slower, one simulation per robot
 ValueError (ubot.InputError) names a bad choice and what is allowed.)";
 
 constexpr const char* kEvaluateDoc = R"(Runs one episode per row of genes, all as one batch.
@@ -104,19 +107,21 @@ py::class_<ubot::FitnessOracle> bindOracle(py::module_& m) {
   oracle
       .def(py::init([](const std::filesystem::path& robot, const std::optional<std::string>& controller,
                        const std::optional<std::filesystem::path>& module, std::optional<double> seconds,
-                       const std::string& precision) {
+                       const std::string& precision, const std::string& engine) {
              ubot::OracleChoice c;
              c.robot = robot.string();
              c.controller = controller.value_or("");
              c.module_file = module ? module->string() : "";
              c.seconds = seconds;
              c.precision = precision;
+             c.engine = engine;
              return ubot::makeOracle(c);
            }),
            py::arg("robot"), py::arg("controller") = py::none(), py::arg("module") = py::none(),
-           py::arg("seconds") = py::none(), py::arg("precision") = "double")
+           py::arg("seconds") = py::none(), py::arg("precision") = "double", py::arg("engine") = "ubot")
       .def_property_readonly("gene_ranges", &geneRangeList, "[(name, lower, upper)] per gene, in gene order")
       .def_property_readonly("gene_count", &ubot::FitnessOracle::geneCount)
+      .def_property_readonly("engine", &ubot::FitnessOracle::engineName, "the simulator: 'ubot', 'mujoco' or 'bullet'")
       .def_property_readonly("robot", [](const ubot::FitnessOracle& o) { return o.robot().name; })
       .def_property_readonly("modules", [](const ubot::FitnessOracle& o) { return o.robot().modules; })
       .def_property_readonly("controller",

@@ -21,6 +21,7 @@ struct SimOptions {
   std::string trajectory;
   std::string module_file;
   std::string precision = "double";
+  std::string engine = "ubot";
 };
 
 void addSimCommand(CLI::App& app, SimOptions& o);

@@ -52,6 +52,10 @@ void addEvolveCommand(CLI::App& app, EvolveArguments& a) {
                 "The engine's arithmetic: double, or float (twice the robots per SIMD register; its fidelity: "
                 "ubot bench --fidelity)")
       ->capture_default_str();
+  c->add_option("--engine", o.engine,
+                "The simulator: ubot, or a reference engine built in (mujoco, bullet), slower, to re-run an "
+                "experiment with another oracle")
+      ->capture_default_str();
   c->add_option("--out", o.out, "Directory for the results (created; must not hold an experiment)");
   c->add_option("--resume", o.resume, "Continue the experiment in this directory (other options must agree or be left out)");
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it");
@@ -125,7 +129,9 @@ int runEvolve(EvolveArguments& a, const MpiRanks& ranks) {
     std::cerr << "evolve: " << e.options.algorithm << " on " << e.oracle->robot().name << " (" << e.options.controller
               << " controller), behaviour " << e.behaviour << ", " << e.plan.runs << " runs x "
               << e.plan.totalGenerations() << " generations x " << e.options.particles << " particles, "
-              << e.options.seconds << " s episodes; " << evolution.threads() << " threads, "
+              << e.options.seconds << " s episodes"
+              << (e.oracle->engineName() != ubot::kOwnEngine ? " in " + e.oracle->engineName() : std::string()) << "; "
+              << evolution.threads() << " threads, "
               << evolution.concurrentRuns() << " run(s) at a time";
     if (evolution.pooledRuns() > 1) std::cerr << ", " << evolution.pooledRuns() << " per batch";
     if (ranks.shared()) std::cerr << " on each of " << ranks.ranks() << " ranks (the progress: rank 0's runs)";

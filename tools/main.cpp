@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "crosscheck_command.hpp"
 #include "evolve_command.hpp"
+#include "bench/peers/peer_oracle.hpp"
 #include "mpi_ranks.hpp"
 #include "patterns_command.hpp"
 #include "report_command.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     std::cerr << "ubot: error: " << e.what() << "\n";
     return 2;
   }
+  bench::registerPeerEpisodeEngines();  // --engine mujoco|bullet
   CLI::App app{"ubot: simulate and evolve locomotion of UBot modular robots.\n"
                "Run 'ubot COMMAND --help' for a command's options."};
   app.name("ubot");

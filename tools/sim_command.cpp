@@ -13,6 +13,7 @@
 #include "engine/robot_kinematics.hpp"
 #include "ubot/catalogue.hpp"
 #include "ubot/episode.hpp"
+#include "ubot/episode_engine.hpp"
 #include "ubot/precision.hpp"
 
 namespace tools {
@@ -37,6 +38,10 @@ void addSimCommand(CLI::App& app, SimOptions& o) {
                   "Write every body's pose at 50 Hz to this CSV file (t,body,x,y,z,qw,qx,qy,qz)");
   sim->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
   sim->add_option("--precision", o.precision, "The engine's arithmetic: double or float")->capture_default_str();
+  sim->add_option("--engine", o.engine,
+                  "The simulator: ubot, or a reference engine built in (mujoco, bullet) to re-check a result with "
+                  "the same genes, servo law and COG samples")
+      ->capture_default_str();
 }
 
 namespace {
@@ -69,6 +74,9 @@ int runSim(const SimOptions& o) {
   const ubot::ControllerType c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
   const std::vector<double> genes = parseNumberList(o.genes, "--genes");
   ubot::checkGenes(c, robot, genes);
+  const std::shared_ptr<const ubot::EpisodeEngine> reference = ubot::makeEpisodeEngine(o.engine, robot, "--engine");
+  if (reference && !o.trajectory.empty())
+    throw ubot::InputError("--trajectory: only with --engine ubot (a reference engine's poses are not recorded)");
 
   std::ostringstream csv;
   csv << std::setprecision(9);
@@ -83,8 +91,9 @@ int runSim(const SimOptions& o) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const ubot::EpisodeResult res =
-      ubot::runEpisodes(robot, c, genes, 1, {seconds, d.sample_period}, observe).front();
+  const ubot::EpisodeSettings settings{seconds, d.sample_period};
+  const ubot::EpisodeResult res = reference ? reference->run(robot, c, genes, 1, settings).front()
+                                            : ubot::runEpisodes(robot, c, genes, 1, settings, observe).front();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.trajectory.empty()) ubot::search::writeFileAtomically(o.trajectory, csv.str());
 
@@ -97,6 +106,7 @@ int runSim(const SimOptions& o) {
     j["seconds"] = seconds;
     j["dt"] = robot.model.options.dt;
     j["precision"] = ubot::precisionName(robot.model.options.precision);
+    j["engine"] = o.engine;
     nlohmann::json cog = nlohmann::json::array();
     for (std::size_t k = 0; k < res.cog.size(); ++k)
       cog.push_back({{"t", (k + 1) * d.sample_period}, {"x", res.cog[k].x}, {"y", res.cog[k].y}});
@@ -116,7 +126,8 @@ int runSim(const SimOptions& o) {
   std::cout << std::fixed << std::setprecision(4);
   std::cout << robot.name << ", " << ubot::controllerName(c) << " controller, genes " << o.genes << ", " << seconds
             << " s at dt = " << robot.model.options.dt << " s"
-            << (robot.model.options.precision == engine::Precision::Float ? ", float lanes" : "") << "\n";
+            << (robot.model.options.precision == engine::Precision::Float ? ", float lanes" : "")
+            << (reference ? ", in " + reference->name() : std::string()) << "\n";
   if (res.failed) std::cout << "FAILED: the simulation diverged at t = " << res.failed_time << " s (state frozen)\n";
   std::cout << "COG relative to t = 0:\n   t (s)     x (m)     y (m)\n";
   for (std::size_t k = 0; k < res.cog.size(); ++k)

@@ -15,6 +15,7 @@ add_library(ubot_robots
   precision.cpp
   behaviour.cpp
   episode.cpp
+  episode_engine.cpp
   fitness_oracle.cpp
   named_oracle.cpp
   oracle_problem.cpp

@@ -54,6 +54,8 @@ json description(const Experiment& e) {
   // A double experiment's record is what it was before float lanes existed.
   const bool in_float = oracle.robot().model.options.precision == engine::Precision::Float;
   if (!in_float) options.erase("precision");
+  const bool in_reference = oracle.engineName() != kOwnEngine;
+  if (!in_reference) options.erase("engine");
   json record{
       {"ubot_version", UBOT_VERSION},
       {"options", options},
@@ -74,6 +76,7 @@ json description(const Experiment& e) {
       {"objective", "distance (m) between the COG at t = 0 and at the end of the episode; larger is better"},
   };
   if (in_float) record["episode"]["precision"] = "float";
+  if (in_reference) record["episode"]["engine"] = oracle.engineName();
   return record;
 }
 
@@ -152,7 +155,9 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   const ControllerType controller =
       o.controller.empty() ? robot.config.controller : parseController(o.controller);
   o.controller = controllerName(controller);
-  e.oracle = std::make_unique<FitnessOracle>(std::move(robot), controller, EpisodeSettings{o.seconds, d.sample_period});
+  std::shared_ptr<const EpisodeEngine> engine = makeEpisodeEngine(o.engine, robot, "--engine");
+  e.oracle = std::make_unique<FitnessOracle>(std::move(robot), controller, EpisodeSettings{o.seconds, d.sample_period},
+                                             std::move(engine));
   e.behaviour = o.behaviour;
   e.plan.runs = static_cast<std::size_t>(o.runs);
   for (const GeneRange& g : e.oracle->geneRanges()) e.plan.layout.gene_names.push_back(g.name);
@@ -178,7 +183,8 @@ json givenOptionsJson(const EvolveOptions& o) {
               {"novelty-generations", orNull(o.novelty_generations, o.novelty_generations == -1)},
               {"seconds", o.seconds},
               {"module", o.module_file.empty() ? std::string() : absolute(o.module_file)},
-              {"precision", o.precision}};
+              {"precision", o.precision},
+              {"engine", o.engine}};
 }
 
 EvolveOptions optionsFromJson(const json& j, const std::string& file) {
@@ -215,6 +221,8 @@ EvolveOptions optionsFromJson(const json& j, const std::string& file) {
     o.module_file = j.at("module").get<std::string>();
     // Experiments from before the float engine ran in double.
     o.precision = j.contains("precision") ? j.at("precision").get<std::string>() : std::string("double");
+    // ... and in our engine.
+    o.engine = j.contains("engine") ? j.at("engine").get<std::string>() : std::string(kOwnEngine);
   } catch (const json::exception& err) {
     bad(file + ": field 'options' is not what ubot evolve writes: " + err.what());
   }
@@ -236,6 +244,7 @@ Experiment experimentToResume(const EvolveOptions& given) {
     const bool stored_has = stored_values.is_object() && stored_values.contains(name);
     const std::string was = stored_has            ? stored_values.at(name).dump()
                             : name == "precision" ? std::string("\"double\"")
+                            : name == "engine"    ? json(kOwnEngine).dump()
                                                   : std::string("missing");
     if (was != value.dump())
       bad("--" + name + " " + (value.is_string() ? value.get<std::string>() : value.dump()) +

@@ -32,6 +32,7 @@ struct EvolveOptions {
   double seconds = -1;            // < 0: the module file's episode length
   std::string module_file;        // "": the default module file
   std::string precision = "double";  // the engine's lanes: double or float (ubot/precision.hpp)
+  std::string engine = kOwnEngine;   // or a reference engine (ubot/episode_engine.hpp)
   std::string out;                // a new experiment's directory
   std::string resume;             // or the directory of one to continue
   int threads = 0;                // 0: every core

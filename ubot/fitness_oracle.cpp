@@ -5,8 +5,9 @@
 
 namespace ubot {
 
-FitnessOracle::FitnessOracle(Robot robot, ControllerType controller, EpisodeSettings settings)
-    : robot_(std::move(robot)), controller_(controller), settings_(settings) {
+FitnessOracle::FitnessOracle(Robot robot, ControllerType controller, EpisodeSettings settings,
+                             std::shared_ptr<const EpisodeEngine> engine)
+    : robot_(std::move(robot)), controller_(controller), settings_(settings), engine_(std::move(engine)) {
   checkControllerFits(controller_, robot_);
   ranges_ = ubot::geneRanges(controller_, robot_);
 }
@@ -17,7 +18,8 @@ int FitnessOracle::samples() const {
 
 std::vector<BehaviourRecord> FitnessOracle::evaluate(std::span<const double> genes, int count) const {
   const std::vector<double> rows(genes.begin(), genes.end());
-  std::vector<EpisodeResult> runs = runEpisodes(robot_, controller_, rows, count, settings_);
+  std::vector<EpisodeResult> runs = engine_ ? engine_->run(robot_, controller_, rows, count, settings_)
+                                            : runEpisodes(robot_, controller_, rows, count, settings_);
   std::vector<BehaviourRecord> out(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
     BehaviourRecord& r = out[i];

@@ -3,12 +3,15 @@
 // One call runs a batch of episodes of one robot and controller type, each
 // robot with its own genes, and returns one behaviour record per robot
 // (docs/api.md).
+#include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "behaviour.hpp"
 #include "controller.hpp"
 #include "episode.hpp"
+#include "episode_engine.hpp"
 
 namespace ubot {
 
@@ -24,8 +27,11 @@ struct BehaviourRecord {
 
 class FitnessOracle {
  public:
-  // Checks that the controller fits the robot (InputError otherwise).
-  FitnessOracle(Robot robot, ControllerType controller, EpisodeSettings settings);
+  // Checks that the controller fits the robot (InputError otherwise). engine:
+  // nullptr for ours, or a reference engine made for this robot
+  // (makeEpisodeEngine).
+  FitnessOracle(Robot robot, ControllerType controller, EpisodeSettings settings,
+                std::shared_ptr<const EpisodeEngine> engine = nullptr);
 
   const Robot& robot() const { return robot_; }
   ControllerType controller() const { return controller_; }
@@ -33,6 +39,7 @@ class FitnessOracle {
   const std::vector<GeneRange>& geneRanges() const { return ranges_; }
   int geneCount() const { return static_cast<int>(ranges_.size()); }
   int samples() const;  // COG samples per episode
+  std::string engineName() const { return engine_ ? engine_->name() : kOwnEngine; }
 
   // genes: count rows of geneCount() values, row-major; each gene within its
   // range (InputError naming the gene otherwise). Every robot's record is
@@ -46,6 +53,7 @@ class FitnessOracle {
   ControllerType controller_;
   EpisodeSettings settings_;
   std::vector<GeneRange> ranges_;
+  std::shared_ptr<const EpisodeEngine> engine_;
 };
 
 }  // namespace ubot

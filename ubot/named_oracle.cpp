@@ -14,7 +14,8 @@ FitnessOracle makeOracle(const OracleChoice& choice) {
   Robot robot = buildNamedRobot(d, choice.robot);
   robot.model.options.precision = parsePrecision(choice.precision);
   const ControllerType c = choice.controller.empty() ? robot.config.controller : parseController(choice.controller);
-  return FitnessOracle(std::move(robot), c, {seconds, d.sample_period});
+  std::shared_ptr<const EpisodeEngine> engine = makeEpisodeEngine(choice.engine, robot);
+  return FitnessOracle(std::move(robot), c, {seconds, d.sample_period}, std::move(engine));
 }
 
 }  // namespace ubot

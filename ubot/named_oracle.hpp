@@ -15,9 +15,10 @@ struct OracleChoice {
   std::string module_file;            // "": defaultModuleFile()
   std::optional<double> seconds;      // episode length in s; none: the module file's
   std::string precision = "double";   // the engine's lanes: double or float (precision.hpp)
+  std::string engine = kOwnEngine;    // or a registered reference engine (episode_engine.hpp)
 };
 
-// InputError naming the choice (robot, controller, module file, seconds, precision) and
+// InputError naming the choice (robot, controller, module file, seconds, precision, engine) and
 // what is allowed; seconds must be in (0, kMaxEpisodeSeconds].
 FitnessOracle makeOracle(const OracleChoice& choice);
 

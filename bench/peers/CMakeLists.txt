@@ -2,8 +2,8 @@
 # (bench/validation, docs/validation.md) and the speed comparisons
 # (docs/performance.md). ubot_bench_peers runs their episodes in `ubot bench
 # --peers`; it is always built and says which peers are missing.
-add_library(ubot_bench_peers peer_engines.cpp peer_episodes.cpp)
-target_link_libraries(ubot_bench_peers PUBLIC ubot_bench_core)
+add_library(ubot_bench_peers peer_engines.cpp peer_episodes.cpp peer_oracle.cpp)
+target_link_libraries(ubot_bench_peers PUBLIC ubot_bench_core PRIVATE TBB::tbb)
 
 # One peer, built only when CMake found it: the adapter ubot_peer_<name>
 # (<name>_model.cpp, linked with the given libraries) and its episodes

@@ -17,9 +17,7 @@ namespace {
 
 class BulletPeer final : public PeerRobot {
  public:
-  BulletPeer(const BenchCase& c, const peers::BulletSettings& s) : bullet_(c.robot.model, s) {
-    bullet_.setState(c.robot.rest);
-  }
+  BulletPeer(const ubot::Robot& r, const peers::BulletSettings& s) : bullet_(r.model, s) { bullet_.setState(r.rest); }
   void step(const double* targets) override { bullet_.step(targets); }
   bool healthy() const override { return bullet_.healthy(); }
   engine::Vec3 centerOfMass() override { return bullet_.centerOfMass(); }
@@ -46,7 +44,7 @@ class BulletPeer final : public PeerRobot {
 
 }  // namespace
 
-EngineResult runBullet(const BenchCase& c) {
+PeerSetup bulletSetup(const ubot::Robot& r) {
   const peers::BulletSettings settings;
   char text[320];
   std::snprintf(text, sizeof text,
@@ -54,7 +52,10 @@ EngineResult runBullet(const BenchCase& c) {
                 "m, %d box-plane multipoint iterations, no damping, no sleeping; servos: our law via addJointTorque",
                 settings.solver_iterations, settings.collision_margin, settings.plane_iterations);
   const std::string version = std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100);
-  return runPeerEpisodes(c, {"bullet", version, text, [&] { return std::make_unique<BulletPeer>(c, settings); }});
+  // The maker keeps its own copy of the robot: the setup may outlive the caller's.
+  return {"bullet", version, text, [r, settings] { return std::make_unique<BulletPeer>(r, settings); }};
 }
+
+EngineResult runBullet(const BenchCase& c) { return runPeerEpisodes(c, bulletSetup(c.robot)); }
 
 }  // namespace bench

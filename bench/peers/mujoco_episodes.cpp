@@ -1,5 +1,6 @@
 // MuJoCo's side of `ubot bench --peers`: one mjData per robot on one shared mjModel.
 #include <memory>
+#include <utility>
 
 #include "mujoco_model.hpp"
 #include "peer_engines.hpp"
@@ -11,7 +12,7 @@ namespace {
 
 class MujocoPeer final : public PeerRobot {
  public:
-  explicit MujocoPeer(const peers::MujocoModel& m) : model_(m), robot_(m) {}
+  explicit MujocoPeer(std::shared_ptr<const peers::MujocoModel> m) : model_(std::move(m)), robot_(*model_) {}
   void step(const double* targets) override { robot_.step(targets); }
   bool healthy() const override { return robot_.healthy(); }
   engine::Vec3 centerOfMass() override { return robot_.centerOfMass(); }
@@ -23,25 +24,39 @@ class MujocoPeer final : public PeerRobot {
     for (int i = 0; i < d->ncon; ++i) {
       const mjContact& ct = d->contact[i];
       if (ct.dist >= 0) continue;
-      const bool on_ground = ct.geom1 == model_.groundGeom() || ct.geom2 == model_.groundGeom();
+      const bool on_ground = ct.geom1 == model_->groundGeom() || ct.geom2 == model_->groundGeom();
       (on_ground ? ground : self).add(-ct.dist);
     }
     return d->ncon;
   }
 
  private:
-  const peers::MujocoModel& model_;
+  std::shared_ptr<const peers::MujocoModel> model_;  // shared by the batch's robots, read-only
   peers::MujocoRobot robot_;
 };
 
 }  // namespace
 
+namespace {
+
+peers::MujocoSettings withTimeconst(double timeconst) {
+  peers::MujocoSettings s;
+  s.contact_timeconst = s.limit_timeconst = timeconst;
+  return s;
+}
+
+}  // namespace
+
+PeerSetup mujocoSetup(const ubot::Robot& r, double timeconst) {
+  const peers::MujocoSettings settings = withTimeconst(timeconst);
+  auto model = std::make_shared<const peers::MujocoModel>(r, settings);
+  return {"mujoco", peers::mujocoVersion(), peers::describe(settings),
+          [model] { return std::make_unique<MujocoPeer>(model); }};
+}
+
 EngineResult runMujoco(const BenchCase& c) {
-  peers::MujocoSettings settings;
-  settings.contact_timeconst = settings.limit_timeconst = c.mujoco_timeconst;
-  const peers::MujocoModel model(c.robot, settings);
-  EngineResult out = runPeerEpisodes(c, {"mujoco", peers::mujocoVersion(), peers::describe(settings),
-                                         [&] { return std::make_unique<MujocoPeer>(model); }});
+  const peers::MujocoSettings settings = withTimeconst(c.mujoco_timeconst);
+  EngineResult out = runPeerEpisodes(c, mujocoSetup(c.robot, c.mujoco_timeconst));
   // The figure to set beside our 7.4 um: the module's box at rest.
   out.resting_box_depth = peers::mujocoRestingBoxDepth(c.robot.model.options, c.box_mass, c.box_size, settings);
   return out;

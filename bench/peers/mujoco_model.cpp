@@ -94,9 +94,12 @@ MujocoModel::MujocoModel(const ubot::Robot& r, const MujocoSettings& s) : model_
 
 MujocoModel::~MujocoModel() { mj_deleteModel(m_); }
 
-MujocoRobot::MujocoRobot(const MujocoModel& m) : m_(m), d_(mj_makeData(m.get())) {}
+MujocoRobot::MujocoRobot(const MujocoModel& m) : m_(m), d_(mj_makeData(m.get())), scratch_(mj_makeData(m.get())) {}
 
-MujocoRobot::~MujocoRobot() { mj_deleteData(d_); }
+MujocoRobot::~MujocoRobot() {
+  mj_deleteData(scratch_);
+  mj_deleteData(d_);
+}
 
 void MujocoRobot::step(const double* targets) {
   const engine::Model& em = m_.model();
@@ -111,9 +114,10 @@ void MujocoRobot::step(const double* targets) {
 }
 
 engine::Vec3 MujocoRobot::centerOfMass() {
-  mj_kinematics(m_.get(), d_);
-  mj_comPos(m_.get(), d_);
-  return {d_->subtree_com[0], d_->subtree_com[1], d_->subtree_com[2]};  // body 0 is the world: everything
+  std::copy_n(d_->qpos, m_.get()->nq, scratch_->qpos);
+  mj_kinematics(m_.get(), scratch_);
+  mj_comPos(m_.get(), scratch_);
+  return {scratch_->subtree_com[0], scratch_->subtree_com[1], scratch_->subtree_com[2]};  // body 0: everything
 }
 
 bool MujocoRobot::healthy() const {

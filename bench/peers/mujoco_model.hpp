@@ -67,7 +67,8 @@ class MujocoRobot {
   // Our servo torque (targets clamped to the limits) from MuJoCo's qpos and
   // qvel into qfrc_applied, then one mj_step of dt.
   void step(const double* targets);
-  // Centre of mass in W of the current state (runs MuJoCo's kinematics).
+  // Centre of mass in W of the current state (MuJoCo's kinematics, run on a
+  // scratch copy of qpos so that the robot's own data is left untouched).
   engine::Vec3 centerOfMass();
   // False once MuJoCo warned of a bad state or a speed exceeds max_speed.
   bool healthy() const;
@@ -76,6 +77,7 @@ class MujocoRobot {
  private:
   const MujocoModel& m_;
   mjData* d_ = nullptr;
+  mjData* scratch_ = nullptr;
 };
 
 // Penetration (m) of one free box of this mass and full size resting on the

@@ -5,30 +5,38 @@ namespace bench {
 namespace {
 
 using Runner = EngineResult (*)(const BenchCase&);
+using Setup = PeerSetup (*)(const ubot::Robot&);
 
-// Each peer's runner, or none when CMake did not find it.
+// Each peer's runner and setup, or none when CMake did not find it.
 #ifdef UBOT_HAVE_MUJOCO
 constexpr Runner kMujoco = runMujoco;
+const Setup kMujocoSetup = [](const ubot::Robot& r) { return mujocoSetup(r); };
 #else
 constexpr Runner kMujoco = nullptr;
+constexpr Setup kMujocoSetup = nullptr;
 #endif
 #ifdef UBOT_HAVE_BULLET
 constexpr Runner kBullet = runBullet;
+constexpr Setup kBulletSetup = bulletSetup;
 #else
 constexpr Runner kBullet = nullptr;
+constexpr Setup kBulletSetup = nullptr;
 #endif
 
-// A null runner makes an empty std::function: the peer is not built.
-PeerEngine peer(const char* name, const char* label, Runner run, const char* how_to_get) {
-  return {name, label, run != nullptr, how_to_get, run};
+// Null pointers make empty std::functions: the peer is not built.
+PeerEngine peer(const char* name, const char* label, Runner run, Setup setup, const char* how_to_get) {
+  PeerEngine p{name, label, run != nullptr, how_to_get, {}, {}};
+  if (run != nullptr) p.run = run;
+  if (setup != nullptr) p.setup = setup;
+  return p;
 }
 
 }  // namespace
 
 std::vector<PeerEngine> peerEngines() {
-  return {peer("mujoco", "MuJoCo", kMujoco,
+  return {peer("mujoco", "MuJoCo", kMujoco, kMujocoSetup,
                "install it (Debian: libmujoco-dev) and re-run cmake (it looks for find_package(mujoco))"),
-          peer("bullet", "Bullet btMultiBody", kBullet,
+          peer("bullet", "Bullet btMultiBody", kBullet, kBulletSetup,
                "install it (Debian: libbullet-dev) and re-run cmake (it looks for pkg-config bullet-float64)")};
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/bench_case.hpp"
+#include "peer_episodes.hpp"
 
 namespace bench {
 
@@ -16,6 +17,7 @@ struct PeerEngine {
   bool built = false;
   std::string how_to_get;  // when not built: the Debian package and what to re-run
   std::function<EngineResult(const BenchCase&)> run;  // empty when not built
+  std::function<PeerSetup(const ubot::Robot&)> setup;  // its robots with the bench's settings; empty when not built
 };
 
 // Every peer, built or not, in the order the bench runs them.
@@ -25,5 +27,10 @@ std::vector<PeerEngine> peerEngines();
 // world), robots split across threads. Only in builds with that peer.
 EngineResult runMujoco(const BenchCase& c);
 EngineResult runBullet(const BenchCase& c);
+// How each peer makes this robot: MuJoCo with solref time constant
+// `timeconst` (s) on contacts and limits, Bullet with the cross-check's
+// settings. Throws what the peer's model throws.
+PeerSetup mujocoSetup(const ubot::Robot& r, double timeconst = 0.004);
+PeerSetup bulletSetup(const ubot::Robot& r);
 
 }  // namespace bench

@@ -1,5 +1,7 @@
 # Oracle.evaluate: the arrays' shapes, the same bits as `ubot sim`, and bad
 # genes as ValueError naming the gene and its range.
+import subprocess
+
 import numpy as np
 import pytest
 
@@ -96,3 +98,27 @@ def test_bad_choices_and_threads_are_value_errors(worm8):
         ubot.Oracle("worm-8", precision="half")
     with pytest.raises(ValueError, match="threads 0: allowed >= 1"):
         worm8.evaluate(WAVE[0], threads=0)
+
+
+@pytest.mark.parametrize("engine", ["mujoco", "bullet"])
+def test_a_reference_engine_gives_ubot_sims_bits(cli, engine):
+    assert ubot.engines()[0] == "ubot" and engine in ubot.engines()
+    genes = np.array([[-0.3, 1.2, 0.9], [0.4, 0.8, -2.0]])
+    try:
+        o = ubot.Oracle("worm-4", controller="wave", seconds=2, engine=engine)
+    except ubot.InputError as e:  # a build without this peer: the command line has none either
+        assert "not built into this ubot" in str(e)
+        with pytest.raises(subprocess.CalledProcessError):
+            cli("sim", "--robot", "worm-4", "--genes", gene_text(genes[0]), "--engine", engine)
+        return
+    assert o.engine == engine
+    r = o.evaluate(genes, threads=2)
+    ours = ubot.Oracle("worm-4", controller="wave", seconds=2).evaluate(genes)
+    for i, row in enumerate(genes):
+        args = ["sim", "--robot", "worm-4", "--controller", "wave", "--seconds", 2, "--genes", gene_text(row)]
+        sim = cli(*args, "--engine", engine, "--json", json_output=True)
+        assert np.array_equal(np.array([[c["x"], c["y"]] for c in sim["cog"]]), r.cog[i])
+        assert sim["distance"] == r.distance[i] and sim["mean_contacts"] == r.mean_contacts[i]
+        assert r.distance[i] != ours.distance[i]
+    with pytest.raises(ValueError, match="a reference engine runs in double"):
+        ubot.Oracle("worm-4", precision="float", engine=engine)

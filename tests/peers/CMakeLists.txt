@@ -15,6 +15,13 @@ if(UBOT_HAVE_MUJOCO)
   target_link_libraries(test_mujoco_peer PRIVATE ubot_peer_mujoco GTest::gtest_main)
   list(APPEND UBOT_PEER_TESTS test_mujoco_peer)
 endif()
+# --engine mujoco|bullet: the real peers where built, their errors where not.
+add_executable(test_reference_engines_cli test_reference_engines_cli.cpp)
+target_link_libraries(test_reference_engines_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(test_reference_engines_cli ubot)
+target_compile_definitions(test_reference_engines_cli PRIVATE UBOT_HAVE_MUJOCO=$<BOOL:${UBOT_HAVE_MUJOCO}>
+                                                              UBOT_HAVE_BULLET=$<BOOL:${UBOT_HAVE_BULLET}>)
+list(APPEND UBOT_PEER_TESTS test_reference_engines_cli)
 foreach(name IN LISTS UBOT_PEER_TESTS)
   target_compile_definitions(${name} PRIVATE UBOT_BINARY_DIR="${CMAKE_BINARY_DIR}")
   if(UBOT_LONG_TESTS)

@@ -1,0 +1,91 @@
+#include "peer_oracle.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include <tbb/parallel_for.h>
+
+#include "peer_engines.hpp"
+#include "search/input_error.hpp"
+#include "ubot/episode_engine.hpp"
+
+namespace bench {
+
+namespace {
+
+class PeerEpisodeEngine final : public ubot::EpisodeEngine {
+ public:
+  explicit PeerEpisodeEngine(PeerSetup setup) : setup_(std::move(setup)) {}
+  std::string name() const override { return setup_.engine; }
+
+  std::vector<ubot::EpisodeResult> run(const ubot::Robot& r, ubot::ControllerType c, const std::vector<double>& genes,
+                                       int count, const ubot::EpisodeSettings& s) const override {
+    const std::size_t G = ubot::geneRanges(c, r).size();
+    if (count < 1 || genes.size() != G * static_cast<std::size_t>(count))
+      throw ubot::InputError("episodes: expected " + std::to_string(count) + " x " + std::to_string(G) + " genes");
+    for (int l = 0; l < count; ++l)
+      ubot::checkGenes(c, r, std::vector<double>(genes.begin() + l * G, genes.begin() + (l + 1) * G));
+    std::vector<ubot::EpisodeResult> out(count);
+    tbb::parallel_for(0, count, [&](int l) { out[l] = episode(r, c, genes.data() + l * G, s); });
+    return out;
+  }
+
+ private:
+  // One robot from rest. A failed robot keeps its last sample before the
+  // failure for the samples after it (a peer may reset a failed state).
+  ubot::EpisodeResult episode(const ubot::Robot& r, ubot::ControllerType c, const double* genes,
+                              const ubot::EpisodeSettings& s) const {
+    const double dt = r.model.options.dt;
+    const long steps = std::lround(s.seconds / dt);
+    const long per_sample = std::max(1L, std::lround(s.sample_period / dt));
+    std::unique_ptr<PeerRobot> robot = setup_.make();
+    const engine::Vec3 cog0 = robot->centerOfMass();
+    std::vector<double> targets(r.model.numJoints());
+    ubot::EpisodeResult e;
+    DepthStats ground, self;
+    double contacts = 0;
+    for (long k = 0; k < steps; ++k) {
+      if (!e.failed) {
+        ubot::controllerTargets(c, r, genes, k * dt, targets.data());
+        robot->step(targets.data());
+        if (robot->healthy()) {
+          contacts += robot->countContacts(ground, self);
+        } else {
+          e.failed = true;
+          e.failed_time = (k + 1) * dt;
+        }
+      }
+      if ((k + 1) % per_sample != 0) continue;
+      if (e.failed) {
+        e.cog.push_back(e.cog.empty() ? ubot::CogSample{0, 0} : e.cog.back());
+      } else {
+        const engine::Vec3 d = robot->centerOfMass() - cog0;
+        e.cog.push_back({d.x(), d.y()});
+      }
+    }
+    e.mean_contacts = steps > 0 ? contacts / steps : 0.0;
+    return e;
+  }
+
+  PeerSetup setup_;
+};
+
+}  // namespace
+
+void registerPeerEpisodeEngines() {
+  for (const PeerEngine& p : peerEngines()) {
+    ubot::registerEpisodeEngine(p.name, [p](const ubot::Robot& r) -> std::shared_ptr<const ubot::EpisodeEngine> {
+      if (!p.built) throw ubot::InputError("engine " + p.name + ": not built into this ubot; " + p.how_to_get);
+      try {
+        return std::make_shared<PeerEpisodeEngine>(p.setup(r));
+      } catch (const std::invalid_argument& err) {  // Bullet: a model it cannot express
+        throw ubot::InputError("engine " + p.name + ": " + err.what());
+      } catch (const std::runtime_error& err) {  // MuJoCo: the exported model did not load
+        throw ubot::InputError("engine " + p.name + ": " + err.what());
+      }
+    });
+  }
+}
+
+}  // namespace bench
