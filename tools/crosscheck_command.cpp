@@ -32,9 +32,8 @@ std::set<int> parseScenarios(const std::string& text) {
 
 // Text goes out scenario by scenario (scenario 4 takes minutes); JSON at the end.
 int runBulletCrosscheck(const CrosscheckOptions& o) {
-  if (o.reference != "bullet") throw ubot::InputError("--reference " + o.reference + ": allowed: bullet");
   validation::CrosscheckOptions run = o.run;
-  run.scenarios = parseScenarios(o.scenarios);
+  run.scenarios = parseScenarios(!o.scenarios.empty() ? o.scenarios : run.reference == "bullet" ? "1,2,3,4" : "4");
   const bool tty = isatty(STDERR_FILENO);
   validation::CrosscheckObserver observe;
   observe.started = [&](const validation::CrosscheckReport& r) {
@@ -61,14 +60,15 @@ constexpr const char* kCrosscheckFooter =
     "2 contact-free motion (no ground, released 1 m up, 1 s) at dt, dt/10, dt/100;\n"
     "3 one box on the ground against analytic answers; 4 gaits: distance after the\n"
     "episode for --count random controllers, and each engine against itself at dt/2.\n"
+    "With --reference mujoco, scenario 4 alone (MuJoCo as ubot bench --peers runs it).\n"
     "Exit status 1 when scenario 1 misses its 1e-12 tolerance. Details: docs/validation.md.\n"
     "Example: ubot crosscheck --reference bullet --robot worm-8 --controller wave --count 50 --seed 1";
 
 void addCrosscheckCommand(CLI::App& app, CrosscheckOptions& o) {
   CLI::App* cc = app.add_subcommand(
-      "crosscheck", "Run the same robot and controllers in our engine and in Bullet and report the agreement");
+      "crosscheck", "Run the same robot and controllers in our engine and in a reference engine and report the agreement");
   cc->footer(kCrosscheckFooter);
-  cc->add_option("--reference", o.reference, "Reference engine: bullet")->capture_default_str();
+  cc->add_option("--reference", o.run.reference, "Reference engine: bullet or mujoco")->capture_default_str();
   cc->add_option("--robot", o.run.robot, "Robot: worm-1 .. worm-32, a catalogue name or a configuration file")
       ->capture_default_str();
   cc->add_option("--controller", o.run.controller, "independent, wave or two-joint-wave (default: the robot's)");
@@ -76,7 +76,7 @@ void addCrosscheckCommand(CLI::App& app, CrosscheckOptions& o) {
   cc->add_option("--seed", o.run.seed, "Seed of the random genes and states (std::mt19937_64)")->capture_default_str();
   cc->add_option("--dt", o.run.dt, "Time step in s (default: the module file's, 0.001)");
   cc->add_option("--seconds", o.run.seconds, "Episode length of scenario 4 in s (default: the module file's, 10)");
-  cc->add_option("--scenarios", o.scenarios, "Which scenarios to run, e.g. 1,3")->capture_default_str();
+  cc->add_option("--scenarios", o.scenarios, "Which scenarios to run, e.g. 1,3 (default: all that the reference has)");
   cc->add_option("--worst", o.run.worst, "How many of the worst-agreeing controllers to list")->capture_default_str();
   cc->add_flag("--json", o.json, "Print the report as JSON");
   cc->add_option("--module", o.run.module_file, "Module description file (default: ubot/data/ubot-module.json)");

@@ -9,9 +9,8 @@
 namespace tools {
 
 struct CrosscheckOptions {
-  std::string reference = "bullet";
   validation::CrosscheckOptions run;  // all but the scenarios, which come from:
-  std::string scenarios = "1,2,3,4";
+  std::string scenarios;              // "": 1,2,3,4 with Bullet, 4 with MuJoCo
   bool json = false;
 };
 

@@ -73,12 +73,16 @@ class PeerEpisodeEngine final : public ubot::EpisodeEngine {
 
 }  // namespace
 
+std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(const PeerEngine& p, const ubot::Robot& r) {
+  return std::make_shared<PeerEpisodeEngine>(p.setup(r));
+}
+
 void registerPeerEpisodeEngines() {
   for (const PeerEngine& p : peerEngines()) {
     ubot::registerEpisodeEngine(p.name, [p](const ubot::Robot& r) -> std::shared_ptr<const ubot::EpisodeEngine> {
       if (!p.built) throw ubot::InputError("engine " + p.name + ": not built into this ubot; " + p.how_to_get);
       try {
-        return std::make_shared<PeerEpisodeEngine>(p.setup(r));
+        return peerEpisodeEngine(p, r);
       } catch (const std::invalid_argument& err) {  // Bullet: a model it cannot express
         throw ubot::InputError("engine " + p.name + ": " + err.what());
       } catch (const std::runtime_error& err) {  // MuJoCo: the exported model did not load

@@ -4,7 +4,15 @@
 // The same episodes as `ubot bench --peers` (one simulation per robot, our
 // servo law, the controller's targets every step) with the COG sampled as our
 // episodes sample it.
+#include <memory>
+
+#include "peer_engines.hpp"
+#include "ubot/episode_engine.hpp"
+
 namespace bench {
+
+// Peer p (built) as the episode engine of robot r.
+std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(const PeerEngine& p, const ubot::Robot& r);
 
 // Registers "mujoco" and "bullet" (a peer not built into this ubot still gets
 // its name, and an InputError saying how to get it). Call once at start-up.

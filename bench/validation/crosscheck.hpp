@@ -67,27 +67,24 @@ std::vector<ContactCase> checkSimpleContacts(const engine::Options& world, doubl
                                              const BulletSettings& bs = {});
 
 // 4. Gaits: behaviour 4 (distance after `seconds`) of `count` random
-// controllers in both engines, and each engine against itself at dt / 2.
+// controllers in ours and in a reference engine (bench/peers: "bullet" or
+// "mujoco", as `ubot sim --engine` runs it), and each against itself at dt / 2.
 struct GaitRun {
   std::vector<double> genes;
-  double ours = 0, ours_half = 0, bullet = 0, bullet_half = 0;  // m
+  double ours = 0, ours_half = 0, reference = 0, reference_half = 0;  // m
   bool failed = false;  // a run diverged in either engine (kept, with its last distance)
 };
 struct GaitResult {
+  std::string reference;  // the peer's name
   double dt = 0, seconds = 0;
   std::vector<GaitRun> runs;
-  Agreement ours_vs_bullet, bullet_half_vs_bullet, ours_half_vs_ours, ours_half_vs_bullet_half;
+  Agreement ours_vs_reference, reference_half_vs_reference, ours_half_vs_ours, ours_half_vs_reference_half;
   int failed = 0;
 };
-// `progress`, if set, is called with the number of controllers done.
+// `progress`, if set, is called with the number of controllers done (in
+// steps of the batches it runs). InputError when the reference is not built.
 GaitResult compareGaits(const ubot::Robot& r, ubot::ControllerType c, int count, std::uint64_t seed, double dt,
-                        double seconds, double sample_period, const BulletSettings& bs = {},
+                        double seconds, double sample_period, const std::string& reference = "bullet",
                         const std::function<void(int)>& progress = {});
-
-// One Bullet episode of robot r (at r.model.options.dt) from rest in the zero
-// pose: the COG (x, y) relative to t = 0 every sample period.
-std::vector<ubot::CogSample> bulletEpisode(const ubot::Robot& r, ubot::ControllerType c, const double* genes,
-                                           double seconds, double sample_period, const BulletSettings& bs,
-                                           bool& failed);
 
 }  // namespace validation

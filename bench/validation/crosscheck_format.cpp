@@ -103,23 +103,29 @@ std::string agreementLine(const char* name, const Agreement& a) {
   return buf;
 }
 
+// "Bullet", "MuJoCo": the reference as people write it.
+std::string label(const std::string& reference) { return reference == "mujoco" ? "MuJoCo" : "Bullet"; }
+
 std::string gaitText(const GaitReport& gr) {
   const GaitResult& g = gr.result;
+  const std::string ref = label(g.reference);
   std::ostringstream txt;
   txt << "\n4. Gaits: behaviour 4 (COG distance after " << g.seconds << " s) of " << gr.count
       << " random controllers\n   " << std::string(28, ' ') << "  pearson  spearman  median |d| (m)  max |d| (m)\n"
-      << agreementLine("ours vs Bullet", g.ours_vs_bullet)
-      << agreementLine("Bullet dt/2 vs Bullet dt", g.bullet_half_vs_bullet)
+      << agreementLine(("ours vs " + ref).c_str(), g.ours_vs_reference)
+      << agreementLine((ref + " dt/2 vs " + ref + " dt").c_str(), g.reference_half_vs_reference)
       << agreementLine("ours dt/2 vs ours dt", g.ours_half_vs_ours)
-      << agreementLine("ours dt/2 vs Bullet dt/2", g.ours_half_vs_bullet_half);
-  if (g.failed) txt << "   " << g.failed << " run(s) diverged in an engine (kept at their last good COG)\n";
-  if (!gr.worst.empty())
-    txt << "   worst agreement (|ours - Bullet|), distances in m:\n"
-        << "      ours  ours dt/2    Bullet  Bullet dt/2  genes\n";
+      << agreementLine(("ours dt/2 vs " + ref + " dt/2").c_str(), g.ours_half_vs_reference_half);
+  if (g.failed) txt << "   " << g.failed << " run(s) diverged in an engine (kept at their last sample)\n";
+  if (!gr.worst.empty()) {
+    char head[160];
+    std::snprintf(head, sizeof head, "      ours  ours dt/2 %9s %12s  genes\n", ref.c_str(), (ref + " dt/2").c_str());
+    txt << "   worst agreement (|ours - " << ref << "|), distances in m:\n" << head;
+  }
   for (int k : gr.worst) {
     const GaitRun& r = g.runs[k];
     char buf[160];
-    std::snprintf(buf, sizeof buf, "   %7.3f %10.3f %9.3f %12.3f  ", r.ours, r.ours_half, r.bullet, r.bullet_half);
+    std::snprintf(buf, sizeof buf, "   %7.3f %10.3f %9.3f %12.3f  ", r.ours, r.ours_half, r.reference, r.reference_half);
     txt << buf << geneText(r.genes) << (r.failed ? "  (diverged)" : "") << "\n";
   }
   txt << "   " << wallText(gr.wall_seconds) << "\n";
@@ -167,18 +173,21 @@ nlohmann::json simpleContactsJson(const SimpleContactsReport& sc) {
   return rows;
 }
 
+// The keys name the reference: "bullet", "ours_vs_bullet", "mujoco_half", ...
 nlohmann::json gaitJson(const GaitReport& gr) {
   const GaitResult& g = gr.result;
+  const std::string& ref = g.reference;
   nlohmann::json runs = nlohmann::json::array();
   for (const GaitRun& r : g.runs)
-    runs.push_back({{"genes", r.genes}, {"ours", r.ours}, {"ours_half", r.ours_half}, {"bullet", r.bullet},
-                    {"bullet_half", r.bullet_half}, {"failed", r.failed}});
+    runs.push_back({{"genes", r.genes}, {"ours", r.ours}, {"ours_half", r.ours_half}, {ref, r.reference},
+                    {ref + "_half", r.reference_half}, {"failed", r.failed}});
   return {{"seconds", g.seconds},
           {"count", gr.count},
-          {"ours_vs_bullet", agreementJson(g.ours_vs_bullet)},
-          {"bullet_half_vs_bullet", agreementJson(g.bullet_half_vs_bullet)},
+          {"reference", ref},
+          {"ours_vs_" + ref, agreementJson(g.ours_vs_reference)},
+          {ref + "_half_vs_" + ref, agreementJson(g.reference_half_vs_reference)},
           {"ours_half_vs_ours", agreementJson(g.ours_half_vs_ours)},
-          {"ours_half_vs_bullet_half", agreementJson(g.ours_half_vs_bullet_half)},
+          {"ours_half_vs_" + ref + "_half", agreementJson(g.ours_half_vs_reference_half)},
           {"failed", g.failed},
           {"runs", runs}};
 }
@@ -187,6 +196,12 @@ nlohmann::json gaitJson(const GaitReport& gr) {
 
 std::string crosscheckHeaderText(const CrosscheckReport& r) {
   std::ostringstream txt;
+  if (r.reference == "mujoco") {
+    txt << "ubot crosscheck: our engine against MuJoCo (stiff contacts, as ubot bench --peers runs it)\n"
+        << r.robot << ", " << r.controller << " controller, dt = " << r.dt << " s, seed " << r.seed
+        << " (docs/performance.md, \"MuJoCo\")\n";
+    return txt.str();
+  }
   txt << "ubot crosscheck: our engine against Bullet 3 (btMultiBody, double precision)\n"
       << r.robot << ", " << r.controller << " controller, dt = " << r.dt << " s, seed " << r.seed
       << "; Bullet: " << r.bullet.solver_iterations << " solver iterations, margin " << r.bullet.collision_margin
@@ -210,12 +225,14 @@ std::string crosscheckText(const CrosscheckReport& r) {
 
 nlohmann::json crosscheckJson(const CrosscheckReport& r) {
   nlohmann::json j;
-  j["reference"] = "bullet 3 (btMultiBody, double precision)";
+  j["reference"] = r.reference == "mujoco" ? "mujoco (stiff contacts, as ubot bench --peers runs it)"
+                                           : "bullet 3 (btMultiBody, double precision)";
   j["robot"] = r.robot;
   j["controller"] = r.controller;
   j["seed"] = r.seed;
   j["dt"] = r.dt;
-  j["bullet_settings"] = {{"solver_iterations", r.bullet.solver_iterations},
+  if (r.reference == "bullet")
+    j["bullet_settings"] = {{"solver_iterations", r.bullet.solver_iterations},
                           {"collision_margin", r.bullet.collision_margin},
                           {"max_coordinate_velocity", r.bullet.max_coordinate_velocity},
                           {"max_applied_impulse", r.bullet.max_applied_impulse}};

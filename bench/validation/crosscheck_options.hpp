@@ -10,6 +10,9 @@ namespace validation {
 // What to run. runCrosscheck checks every field and throws ubot::InputError
 // naming the command line's option (--dt, --count, ...) when one is out of range.
 struct CrosscheckOptions {
+  // The reference engine: "bullet" (every scenario) or "mujoco" (scenario 4,
+  // through the same episodes as `ubot sim --engine mujoco`).
+  std::string reference = "bullet";
   std::string robot = "worm-8";     // a catalogue name or a configuration file
   std::string controller;           // "": the robot's own
   int count = 50;                   // random controllers of scenario 4, 2 .. 100000

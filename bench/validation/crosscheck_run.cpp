@@ -39,6 +39,10 @@ Setup setUp(const CrosscheckOptions& o) {
   s.robot = ubot::buildNamedRobot(d, o.robot);
   s.robot.model.options.dt = d.options.dt;
   s.controller = o.controller.empty() ? s.robot.config.controller : ubot::parseController(o.controller);
+  if (o.reference != "bullet" && o.reference != "mujoco")
+    throw ubot::InputError("--reference '" + o.reference + "': allowed bullet, mujoco");
+  if (o.reference != "bullet" && (o.scenarios.count(1) || o.scenarios.count(2) || o.scenarios.count(3)))
+    throw ubot::InputError("--scenarios: " + o.reference + " runs scenario 4 alone; 1-3 are Bullet's (give --scenarios 4)");
   ubot::checkControllerFits(s.controller, s.robot);
   return s;
 }
@@ -85,17 +89,16 @@ SimpleContactsReport simpleContacts(const Setup& s, const BulletSettings& bs) {
   return out;
 }
 
-GaitReport gaits(const Setup& s, const CrosscheckOptions& o, const BulletSettings& bs,
-                 const std::function<void(int)>& progress) {
+GaitReport gaits(const Setup& s, const CrosscheckOptions& o, const std::function<void(int)>& progress) {
   const auto t0 = Clock::now();
   GaitReport out;
   out.count = o.count;
   out.result = compareGaits(s.robot, s.controller, o.count, o.seed, s.robot.model.options.dt, s.seconds,
-                            s.module.sample_period, bs, progress);
+                            s.module.sample_period, o.reference, progress);
   const std::vector<GaitRun>& runs = out.result.runs;
   for (std::size_t k = 0; k < runs.size(); ++k) out.worst.push_back(static_cast<int>(k));
   std::sort(out.worst.begin(), out.worst.end(), [&](int a, int b) {
-    return std::abs(runs[a].ours - runs[a].bullet) > std::abs(runs[b].ours - runs[b].bullet);
+    return std::abs(runs[a].ours - runs[a].reference) > std::abs(runs[b].ours - runs[b].reference);
   });
   out.worst.resize(std::min<std::size_t>(out.worst.size(), o.worst));
   out.wall_seconds = secondsSince(t0);
@@ -111,6 +114,7 @@ CrosscheckReport runCrosscheck(const CrosscheckOptions& o, const CrosscheckObser
   r.controller = ubot::controllerName(s.controller);
   r.seed = o.seed;
   r.dt = s.robot.model.options.dt;
+  r.reference = o.reference;
   if (observe.started) observe.started(r);
   auto finished = [&](int scenario) {
     if (observe.finished) observe.finished(r, scenario);
@@ -128,7 +132,7 @@ CrosscheckReport runCrosscheck(const CrosscheckOptions& o, const CrosscheckObser
     finished(3);
   }
   if (o.scenarios.count(4)) {
-    r.gaits = gaits(s, o, r.bullet, observe.gait_progress);
+    r.gaits = gaits(s, o, observe.gait_progress);
     finished(4);
   }
   return r;

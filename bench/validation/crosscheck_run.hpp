@@ -45,7 +45,7 @@ struct SimpleContactsReport {
 struct GaitReport {
   int count = 0;
   GaitResult result;
-  std::vector<int> worst;  // indices into result.runs: the largest |ours - Bullet| first, at most `worst`
+  std::vector<int> worst;  // indices into result.runs: the largest |ours - reference| first, at most `worst`
   double wall_seconds = 0;
 };
 
@@ -53,7 +53,8 @@ struct CrosscheckReport {
   std::string robot, controller;
   std::uint64_t seed = 1;
   double dt = 0;  // s
-  BulletSettings bullet;
+  std::string reference = "bullet";  // the peer's name
+  BulletSettings bullet;             // when the reference is Bullet
   // The scenarios that ran.
   std::optional<IdentityReport> identity;
   std::optional<ContactFreeReport> contact_free;

@@ -207,8 +207,8 @@ TEST(Crosscheck, RunReportsOnlyTheScenariosAskedFor) {
 }
 
 TEST(Crosscheck, BadOptionsGiveOneLineAndExitCode2) {
-  for (const char* args : {"crosscheck --reference mujoco", "crosscheck --count 1", "crosscheck --scenarios 5",
-                           "crosscheck --dt 0"}) {
+  for (const char* args : {"crosscheck --reference ode", "crosscheck --reference mujoco --scenarios 1,4",
+                           "crosscheck --count 1", "crosscheck --scenarios 5", "crosscheck --dt 0"}) {
     const cli::Result r = cli::run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;

@@ -112,6 +112,32 @@ TEST(ReferenceEngines, EvolveRecordsItsEngineAndResumesOnlyInIt) {
   EXPECT_EQ(to_peer.code, 2) << to_peer.out;
 }
 
+// `ubot crosscheck --reference mujoco` (scenario 4): its distances are
+// `ubot sim`'s, in MuJoCo and in ours, bit for bit.
+TEST(ReferenceEngines, CrosscheckAgainstMujocoIsTheSimEpisodes) {
+  const std::string args = "crosscheck --reference mujoco --robot worm-2 --controller wave --count 3 --seconds 2 --json";
+  const cli::Result r = cli::run(args);
+  if (!UBOT_HAVE_MUJOCO || !UBOT_HAVE_BULLET) {  // the cross-check is built with Bullet; MuJoCo is the reference
+    EXPECT_EQ(r.code, 2) << r.out;
+    return;
+  }
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto g = nlohmann::json::parse(r.out).at("gaits");
+  EXPECT_EQ(g.at("reference"), "mujoco");
+  EXPECT_EQ(g.at("ours_vs_mujoco").at("n").get<int>(), 3);
+  ASSERT_EQ(g.at("runs").size(), 3u);
+  for (const auto& run : g.at("runs")) {
+    const std::string sim = "--robot worm-2 --controller wave --seconds 2 --genes=" + geneText(run.at("genes"));
+    EXPECT_EQ(simJson(sim + " --engine mujoco")["distance"].get<double>(), run.at("mujoco").get<double>());
+    EXPECT_EQ(simJson(sim)["distance"].get<double>(), run.at("ours").get<double>());
+    EXPECT_EQ(simJson(sim + " --engine mujoco --dt 0.0005")["distance"].get<double>(),
+              run.at("mujoco_half").get<double>());
+  }
+  const cli::Result text = cli::run("crosscheck --reference mujoco --robot worm-2 --controller wave --count 3 --seconds 1");
+  EXPECT_TRUE(contains(text.out, "ours vs MuJoCo")) << text.out;
+  EXPECT_FALSE(contains(text.out, "1. Model identity")) << text.out;
+}
+
 TEST(ReferenceEngines, BadChoicesGetExitTwo) {
   const std::string sim = "sim --robot worm-4 --controller wave --seconds 1 --genes=-0.3,1.2,0.9 ";
   const cli::Result unknown = cli::run(sim + "--engine ode");
