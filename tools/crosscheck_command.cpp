@@ -24,7 +24,7 @@ namespace {
 std::set<int> parseScenarios(const std::string& text) {
   std::set<int> out;
   for (double x : parseNumberList(text, "--scenarios")) {
-    if (x != std::floor(x) || x < 1 || x > 4) throw ubot::InputError("--scenarios: allowed 1, 2, 3, 4 (e.g. 1,3)");
+    if (x != std::floor(x) || x < 1 || x > 5) throw ubot::InputError("--scenarios: allowed 1, 2, 3, 4, 5 (e.g. 1,3)");
     out.insert(static_cast<int>(x));
   }
   return out;
@@ -40,10 +40,10 @@ int runBulletCrosscheck(const CrosscheckOptions& o) {
     if (!o.json) std::cout << validation::crosscheckHeaderText(r) << std::flush;
   };
   observe.gait_progress = [&](int done) {
-    if (tty) std::cerr << "\r   scenario 4: " << done << " / " << o.run.count << " controllers" << std::flush;
+    if (tty) std::cerr << "\r   scenario 4 or 5: " << done << " / " << o.run.count << " controllers" << std::flush;
   };
   observe.finished = [&](const validation::CrosscheckReport& r, int scenario) {
-    if (scenario == 4 && tty) std::cerr << "\r" << std::string(50, ' ') << "\r";
+    if (scenario >= 4 && tty) std::cerr << "\r" << std::string(50, ' ') << "\r";
     if (!o.json) std::cout << validation::crosscheckScenarioText(r, scenario) << std::flush;
   };
   const validation::CrosscheckReport r = validation::runCrosscheck(run, observe);
@@ -60,7 +60,9 @@ constexpr const char* kCrosscheckFooter =
     "2 contact-free motion (no ground, released 1 m up, 1 s) at dt, dt/10, dt/100;\n"
     "3 one box on the ground against analytic answers; 4 gaits: distance after the\n"
     "episode for --count random controllers, and each engine against itself at dt/2.\n"
-    "With --reference mujoco, scenario 4 alone (MuJoCo as ubot bench --peers runs it).\n"
+    "5 (only when asked for): when ours and the reference part ways per controller, against each\n"
+    "engine parting from itself at dt/2 and with one gene nudged by 1e-9, and what ours was doing then.\n"
+    "With --reference mujoco, scenarios 4 and 5 (MuJoCo as ubot bench --peers runs it).\n"
     "Exit status 1 when scenario 1 misses its 1e-12 tolerance. Details: docs/validation.md.\n"
     "Example: ubot crosscheck --reference bullet --robot worm-8 --controller wave --count 50 --seed 1";
 

@@ -7,6 +7,7 @@ if(UBOT_HAVE_BULLET)
     crosscheck_kinematics.cpp
     crosscheck_contacts.cpp
     crosscheck_gaits.cpp
+    divergence.cpp
     crosscheck_run.cpp
     crosscheck_format.cpp
   )

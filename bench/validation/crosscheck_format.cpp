@@ -192,6 +192,65 @@ nlohmann::json gaitJson(const GaitReport& gr) {
           {"runs", runs}};
 }
 
+std::string divergenceText(const DivergenceResult& d, double wall_seconds) {
+  std::ostringstream txt;
+  const DivergenceSettings& s = d.settings;
+  txt << "\n5. Divergence: " << d.runs.size() << " random controllers, " << d.seconds
+      << " s; two COG paths have parted once " << s.threshold * 100 << " cm apart (sampled every " << s.sample_period
+      << " s); nudged: p1 + " << s.nudge << "\n   " << std::string(30, ' ') << "median parting (s)  never\n";
+  for (int p = 0; p < kPairs; ++p) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "   %-30s %12.2f %11.0f %%\n", divergencePairName(p, d.reference).c_str(),
+                  d.median_parted[p], 100 * d.never[p]);
+    txt << buf;
+  }
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "   ours and the reference part sooner than the reference from itself nudged: %.0f %%\n",
+                100 * d.sooner_than_reference_chaos);
+  txt << buf << "   in ours, in the " << s.window << " s before ours and the reference part (against any such window):\n";
+  for (int b = 0; b < kDivergenceEvents; ++b) {
+    std::snprintf(buf, sizeof buf, "      %-24s %5.0f %%  (%3.0f %%)\n", divergenceEventName(b), 100 * d.at_parting[b],
+                  100 * d.anytime[b]);
+    txt << buf;
+  }
+  if (d.failed) txt << "   " << d.failed << " controller(s) left out: a path diverged numerically\n";
+  txt << "   " << wallText(wall_seconds) << "\n";
+  return txt.str();
+}
+
+nlohmann::json divergenceJson(const DivergenceResult& d) {
+  const auto num = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
+  nlohmann::json pairs = nlohmann::json::object(), events = nlohmann::json::object(),
+                 runs = nlohmann::json::array();
+  static const char* keys[kPairs] = {"ours_vs_reference", "ours_half", "ours_nudged", "reference_half",
+                                     "reference_nudged"};
+  for (int p = 0; p < kPairs; ++p)
+    pairs[keys[p]] = {{"median_parting_s", num(d.median_parted[p])}, {"never", d.never[p]}};
+  static const char* event_keys[kDivergenceEvents] = {"box_box", "limit", "slip"};
+  for (int b = 0; b < kDivergenceEvents; ++b)
+    events[event_keys[b]] = {{"before_parting", num(d.at_parting[b])}, {"any_window", num(d.anytime[b])}};
+  for (const DivergenceRun& r : d.runs) {
+    nlohmann::json parted = nlohmann::json::object();
+    for (int p = 0; p < kPairs; ++p) parted[keys[p]] = num(r.parted[p]);
+    nlohmann::json before = nlohmann::json::array();
+    for (int b = 0; b < kDivergenceEvents; ++b)
+      if ((r.before >> b) & 1u) before.push_back(event_keys[b]);
+    runs.push_back({{"genes", r.genes}, {"parted_s", parted}, {"events_before", before}, {"failed", r.failed}});
+  }
+  const DivergenceSettings& s = d.settings;
+  return {{"reference", d.reference},
+          {"seconds", d.seconds},
+          {"threshold_m", s.threshold},
+          {"sample_period_s", s.sample_period},
+          {"window_s", s.window},
+          {"nudge", s.nudge},
+          {"pairs", pairs},
+          {"events", events},
+          {"sooner_than_reference_chaos", num(d.sooner_than_reference_chaos)},
+          {"failed", d.failed},
+          {"runs", runs}};
+}
+
 }  // namespace
 
 std::string crosscheckHeaderText(const CrosscheckReport& r) {
@@ -214,12 +273,13 @@ std::string crosscheckScenarioText(const CrosscheckReport& r, int scenario) {
   if (scenario == 2 && r.contact_free) return contactFreeText(*r.contact_free, r.dt);
   if (scenario == 3 && r.simple_contacts) return simpleContactsText(*r.simple_contacts);
   if (scenario == 4 && r.gaits) return gaitText(*r.gaits);
+  if (scenario == 5 && r.divergence) return divergenceText(*r.divergence, r.divergence_wall_seconds);
   return "";
 }
 
 std::string crosscheckText(const CrosscheckReport& r) {
   std::string s = crosscheckHeaderText(r);
-  for (int k = 1; k <= 4; ++k) s += crosscheckScenarioText(r, k);
+  for (int k = 1; k <= 5; ++k) s += crosscheckScenarioText(r, k);
   return s;
 }
 
@@ -240,6 +300,7 @@ nlohmann::json crosscheckJson(const CrosscheckReport& r) {
   if (r.contact_free) j["contact_free"] = contactFreeJson(*r.contact_free, r.dt);
   if (r.simple_contacts) j["simple_contacts"] = simpleContactsJson(*r.simple_contacts);
   if (r.gaits) j["gaits"] = gaitJson(*r.gaits);
+  if (r.divergence) j["divergence"] = divergenceJson(*r.divergence);
   return j;
 }
 

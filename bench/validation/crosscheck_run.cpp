@@ -42,7 +42,7 @@ Setup setUp(const CrosscheckOptions& o) {
   if (o.reference != "bullet" && o.reference != "mujoco")
     throw ubot::InputError("--reference '" + o.reference + "': allowed bullet, mujoco");
   if (o.reference != "bullet" && (o.scenarios.count(1) || o.scenarios.count(2) || o.scenarios.count(3)))
-    throw ubot::InputError("--scenarios: " + o.reference + " runs scenario 4 alone; 1-3 are Bullet's (give --scenarios 4)");
+    throw ubot::InputError("--scenarios: " + o.reference + " runs scenarios 4 and 5; 1-3 are Bullet's (give --scenarios 4)");
   ubot::checkControllerFits(s.controller, s.robot);
   return s;
 }
@@ -134,6 +134,13 @@ CrosscheckReport runCrosscheck(const CrosscheckOptions& o, const CrosscheckObser
   if (o.scenarios.count(4)) {
     r.gaits = gaits(s, o, observe.gait_progress);
     finished(4);
+  }
+  if (o.scenarios.count(5)) {
+    const auto t0 = Clock::now();
+    r.divergence = measureDivergence(s.robot, s.controller, o.count, o.seed, s.seconds, o.reference, {},
+                                     observe.gait_progress);
+    r.divergence_wall_seconds = secondsSince(t0);
+    finished(5);
   }
   return r;
 }

@@ -10,6 +10,7 @@
 
 #include "crosscheck.hpp"
 #include "crosscheck_options.hpp"
+#include "divergence.hpp"
 
 namespace validation {
 
@@ -60,6 +61,8 @@ struct CrosscheckReport {
   std::optional<ContactFreeReport> contact_free;
   std::optional<SimpleContactsReport> simple_contacts;
   std::optional<GaitReport> gaits;
+  std::optional<DivergenceResult> divergence;  // scenario 5
+  double divergence_wall_seconds = 0;
 
   // 1 when scenario 1 ran and missed its tolerance, else 0.
   int exitStatus() const { return identity && !identity->pass ? 1 : 0; }

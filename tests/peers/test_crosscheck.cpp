@@ -208,7 +208,7 @@ TEST(Crosscheck, RunReportsOnlyTheScenariosAskedFor) {
 
 TEST(Crosscheck, BadOptionsGiveOneLineAndExitCode2) {
   for (const char* args : {"crosscheck --reference ode", "crosscheck --reference mujoco --scenarios 1,4",
-                           "crosscheck --count 1", "crosscheck --scenarios 5", "crosscheck --dt 0"}) {
+                           "crosscheck --count 1", "crosscheck --scenarios 6", "crosscheck --dt 0"}) {
     const cli::Result r = cli::run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;
@@ -216,3 +216,44 @@ TEST(Crosscheck, BadOptionsGiveOneLineAndExitCode2) {
 }
 
 }  // namespace
+
+// --- scenario 5 --------------------------------------------------------------
+
+namespace {
+
+validation::DivergenceResult divergenceOfWorm2(const validation::DivergenceSettings& s) {
+  const ubot::Robot r = ubot::buildWorm(ubot::loadModuleDescription(ubot::defaultModuleFile()), 2);
+  return validation::measureDivergence(r, ubot::ControllerType::Wave, 3, 7, 2.0, "bullet", s);
+}
+
+}  // namespace
+
+// Known answers: a nudge of 0 never parts an engine from itself (the same
+// genes give the same bits), a threshold of 0 parts ours from Bullet at the
+// first sample (two engines never agree to every bit), and one of 1 km
+// never parts anything.
+TEST(Divergence, PartsWhatDiffersAndNothingElse) {
+  validation::DivergenceSettings s;
+  s.nudge = 0;
+  s.threshold = 0;
+  const validation::DivergenceResult zero = divergenceOfWorm2(s);
+  ASSERT_EQ(zero.runs.size(), 3u);
+  EXPECT_EQ(zero.failed, 0);
+  for (const auto& run : zero.runs) {
+    EXPECT_TRUE(std::isnan(run.parted[validation::kOursNudged]));
+    EXPECT_TRUE(std::isnan(run.parted[validation::kReferenceNudged]));
+    EXPECT_DOUBLE_EQ(run.parted[validation::kOursVsReference], s.sample_period);
+    EXPECT_DOUBLE_EQ(run.parted[validation::kOursHalf], s.sample_period);
+  }
+  EXPECT_EQ(zero.never[validation::kOursNudged], 1.0);
+  EXPECT_EQ(zero.never[validation::kOursVsReference], 0.0);
+  EXPECT_EQ(zero.sooner_than_reference_chaos, 1.0);  // the reference never parts from itself here
+  s.nudge = 1e-9;
+  s.threshold = 1e3;
+  const validation::DivergenceResult far = divergenceOfWorm2(s);
+  for (int p = 0; p < validation::kPairs; ++p) EXPECT_EQ(far.never[p], 1.0) << p;
+  EXPECT_DOUBLE_EQ(far.median_parted[validation::kOursVsReference], 2.0);  // never: counted at the end
+  // The events are those of our own run: the same whatever the threshold.
+  for (int b = 0; b < validation::kDivergenceEvents; ++b) EXPECT_EQ(far.anytime[b], zero.anytime[b]) << b;
+  EXPECT_GT(zero.anytime[2], 0.0);  // a wave-driven worm-2 slides somewhere
+}
