@@ -8,7 +8,7 @@ BatchState::BatchState(const Model& m, int n)
     : lanes(n), root_p(3, n), root_quat(4, n), root_w(3, n), root_v(3, n), q(m.numJoints(), n),
       qd(m.numJoints(), n), target(m.numJoints(), n), torque(m.numJoints(), n),
       anchor(3 * m.numGroundPoints(), n), ground_mode(m.numGroundPoints(), n),
-      ground_force(m.numGroundPoints(), n), momentum(6, n), momentum_valid(1, n), failed(n, 0),
+      ground_force(m.numGroundPoints(), n), momentum(6, n), momentum_valid(1, n), cog_offset(3, n), failed(n, 0),
       failed_step(n, -1), contact_points(n, 0.0), precision(m.options.precision) {
   if (n < 1) throw std::invalid_argument("batch: needs at least one lane");
   for (int l = 0; l < n; ++l) root_quat(0, l) = 1.0;
@@ -71,6 +71,7 @@ void BatchState::set(const Model& m, int l, const RobotState& s) {
   }
   for (int r = 0; r < 6; ++r) momentum(r, l) = 0.0;
   momentum_valid(0, l) = 0.0;
+  for (int r = 0; r < 3; ++r) cog_offset(r, l) = 0.0;
   failed[l] = 0;
   failed_step[l] = -1;
   contact_points[l] = 0.0;

@@ -89,6 +89,10 @@ struct BatchState {
   // double, about the lane's root origin in float (docs/precision.md), and
   // 1 once it is set (the first step takes it from the state).
   Soa momentum, momentum_valid;
+  // The COM less the root origin (W's axes) at the state's positions, kept
+  // with the momentum: the step moves the momentum's reference with the COM
+  // (docs/engine.md, "Momentum").
+  Soa cog_offset;
   // Per lane: failure (NaN or runaway speed; the lane is then frozen) and the
   // step it happened at, and the running count of ground + self contact points.
   LaneVector<std::uint8_t> failed;

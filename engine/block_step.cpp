@@ -89,6 +89,7 @@ void gather(const Model& m, const BatchState& s, int first, int count, BlockWork
   };
   for (int k = 0; k < 6; ++k) w.momentum.e[k] = s.momentum.load<Lanes>(k, first, count);
   w.momentum_valid = s.momentum_valid.load<Lanes>(0, first, count) > 0.0;
+  for (int k = 0; k < 3; ++k) w.cog_offset.e[k] = s.cog_offset.load<Lanes>(k, first, count);
   for (int j = 0; j < m.numJoints(); ++j) {
     w.target[j] = s.target.load<Lanes>(j, first, count);
     w.torque_input[j] = s.torque.load<Lanes>(j, first, count);
@@ -143,6 +144,7 @@ void scatter(const Model& m, const BlockWorkspace& w, int first, int count, cons
   for (int k = 0; k < 4; ++k) store(s.root_quat, k, w.root_quat[k]);
   for (int k = 0; k < 6; ++k) store(s.momentum, k, w.momentum.e[k]);
   store(s.momentum_valid, 0, maskToLanes(w.momentum_valid));
+  for (int k = 0; k < 3; ++k) store(s.cog_offset, k, w.cog_offset.e[k]);
   for (int j = 0; j < m.numJoints(); ++j) {
     store(s.q, j, w.q[j]);
     store(s.qd, j, w.qd[j]);
@@ -188,7 +190,9 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
     computePositions(m, w);
     computeVelocities(m, w);
     const V6 h0 = kMomentumAboutRoot ? spatialMomentumL(m, w) : spatialMomentumW(m, w);
+    const V3 d0 = centerOfMassL(m, w);
     for (int k = 0; k < 6; ++k) w.momentum.e[k] = select(w.momentum_valid, w.momentum.e[k], h0.e[k]);
+    for (int k = 0; k < 3; ++k) w.cog_offset.e[k] = select(w.momentum_valid, w.cog_offset.e[k], d0.e[k]);
   }
   // Symplectic Euler, positions first: q1 = q0 + h qd0, then qd1 = qd0 + h qdd(q1, qd0).
   // The root twist is (w; v_O), O the root origin, so v_O is the origin's velocity.
@@ -203,6 +207,22 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   // the origin to float moves the robot, not its momentum about itself.
   if constexpr (kMomentumAboutRoot)
     w.momentum = spatial(ang(w.momentum) - cross(step_p, lin(w.momentum)), lin(w.momentum));
+  // The step moved the COM by c' - c, which is h P / M only to first order
+  // (the links turn on arcs). Move the root by the rest, so that the COM
+  // moves by exactly h P / M: then the momentum about W's origin changes by
+  // the external impulse's moment alone and the momentum about the COM by the
+  // external torque about it alone, as in the continuous problem; taken about
+  // W alone, gravity's moment at the new COM put (c' - c - h P / M) x P of
+  // spin on a free-falling robot each step (docs/engine.md, "Momentum").
+  if (floating && m.options.com_follows_momentum) {
+    const V3 P = lin(w.momentum);
+    const V3 d = centerOfMassL(m, w);
+    const V3 shift = Lanes(h / m.total_mass) * P - (step_p + d - w.cog_offset);
+    w.root_p = w.root_p + shift;
+    w.origin = w.origin + shift;
+    if constexpr (kMomentumAboutRoot) w.momentum = spatial(ang(w.momentum) - cross(shift, P), P);
+    w.cog_offset = d;
+  }
 
   gravityForces(m, w, f_other);
   blockSelfContacts(m, w, live, f_other);

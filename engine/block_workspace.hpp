@@ -75,6 +75,7 @@ struct BlockWorkspaceT : TreeData<L> {
   // The momentum the integrator conserves, about W's origin.
   V6 momentum;
   Mask momentum_valid;
+  V3 cog_offset;  // the COM in L at the block's positions (BatchState::cog_offset)
   // Per lane: its box-box contacts, and how many points they had.
   std::vector<SelfContacts> self_contacts;
   int contacts[kWidth] = {};

@@ -52,6 +52,11 @@ struct Options {
   double limit_damping = 1.0e4;              // N m s / rad, joint-limit damper (implicit); damping/stiffness
                                              // is the time constant at which a violation is pushed back
   double max_speed = 200.0;                  // m/s or rad/s; beyond it a lane is marked failed
+  // A floating root's position step: after the positions-first step the root
+  // is moved so that the COM moves by exactly h P / M (true), which keeps the
+  // momentum about the COM under gravity; false: the plain step, as before
+  // (docs/engine.md, "Momentum"; experiments recorded before it resume with it).
+  bool com_follows_momentum = true;
   Precision precision = Precision::Double;
 };
 

@@ -99,6 +99,10 @@ void conserveMomentum(const Model& m, TreeData<T>& t, const algebra::V6<T>& mome
 template <class T>
 void conserveMomentumL(const Model& m, TreeData<T>& t, const algebra::V6<T>& momentum);
 
+// The centre of mass in L (W's axes, the root origin's position subtracted).
+template <class T>
+algebra::V3<T> centerOfMassL(const Model& m, const TreeData<T>& t);
+
 // A RobotState as a tree's state, and back.
 void setState(TreeState<double>& x, const RobotState& s);
 RobotState robotState(const TreeState<double>& x);

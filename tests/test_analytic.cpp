@@ -132,6 +132,38 @@ TEST_P(FreeFlight, MomentumConserved) {
   EXPECT_LT(worst_ang, tol(1e-9, 1000 * kFloatEps));
 }
 
+// Released at rest under gravity, servos driving a wave, no ground: the
+// continuous robot keeps zero momentum about its COM. The COM-following
+// root step keeps it to round-off; the plain step put (c' - c - h P / M) x P
+// of spin on it every step (measured 1.8e-2 kg m^2/s in 1 s for worm-8).
+TEST_P(FreeFlight, SpinAboutTheComStaysZeroUnderGravity) {
+  for (const bool follows : {true, false}) {
+    ubot::Robot r = ubot::buildWorm(moduleDescription(), 4);
+    Model m = inPrecision(r.model);
+    m.options.ground = false;
+    m.options.com_follows_momentum = follows;
+    Sim sim(m, r.rest);
+    const double genes[] = {0.2, 1.0, 0.8};
+    std::vector<double> targets(m.numJoints());
+    double worst = 0;
+    for (int k = 0; k < 1000; ++k) {
+      ubot::controllerTargets(ubot::ControllerType::Wave, r, genes, sim.s.time, targets.data());
+      for (int j = 0; j < m.numJoints(); ++j) sim.s.target(j, 0) = targets[j];
+      sim.step();
+      const Vec6 h = sim.kin().spatialMomentumW();
+      worst = std::max(worst, (ang(h) - sim.kin().centerOfMass().cross(lin(h))).norm());
+    }
+    std::printf("free fall 1 s, %s root step: |L about the COM| up to %.3g kg m^2/s\n",
+                follows ? "COM-following" : "plain", worst);
+    if (follows)
+      // 1,000 roundings of the carried moment: n eps |c||P| about W in double (5 m, 12 kg m/s),
+      // n eps |c - root||P| about the root origin in float (0.25 m): 7e-12 and 2e-4.
+      EXPECT_LT(worst, tol(1e-10, 2e-4));
+    else
+      EXPECT_GT(worst, 1e-4);  // the defect it fixes
+  }
+}
+
 UBOT_IN_BOTH_PRECISIONS(FreeFall);
 UBOT_IN_BOTH_PRECISIONS(Pendulum);
 UBOT_IN_BOTH_PRECISIONS(DoublePendulum);

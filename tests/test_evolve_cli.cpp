@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -298,3 +299,43 @@ TEST(StatsCli, ComparesTwoExperimentsOnTheTerminalAndInCsv) {
 }
 
 }  // namespace
+
+namespace {
+
+// The default module file with engine.root_step set to `step`, written into dir.
+std::string moduleWithRootStep(const std::string& dir, const std::string& step) {
+  nlohmann::json m = readJson(std::string(UBOT_DATA_DIR) + "/ubot-module.json");
+  m["engine"]["root_step"] = step;
+  const std::string path = dir + "-module-" + step + ".json";
+  std::ofstream(path) << m.dump(2);
+  return path;
+}
+
+}  // namespace
+
+// An experiment recorded before the COM-following root step (no
+// episode.root_step in its record) resumes with the plain step, so its runs
+// keep the bits they began with; a module file may ask for either step.
+TEST(EvolveCli, ExperimentsFromBeforeTheComStepResumeWithThePlainStep) {
+  const std::string now = freshDir("root-now"), old = freshDir("root-old"), plain = freshDir("root-plain");
+  const std::string args = kTiny + "--algorithm ob-pso --generations 3 --runs 1 ";
+  ASSERT_EQ(cli::run(args + "--out " + now).code, 0);
+  EXPECT_EQ(readJson(now + "/experiment.json")["episode"]["root_step"], "com-follows-momentum");
+  ASSERT_EQ(cli::run(args + "--module " + moduleWithRootStep(plain, "plain") + " --out " + plain).code, 0);
+  EXPECT_FALSE(readJson(plain + "/experiment.json")["episode"].contains("root_step"));
+  EXPECT_NE(cli::readFile(now + "/run-000-results.csv"), cli::readFile(plain + "/run-000-results.csv"));
+  // An old record: a new experiment's with the field taken out, its run not begun.
+  ASSERT_EQ(cli::run(args + "--out " + old).code, 0);
+  nlohmann::json record = readJson(old + "/experiment.json");
+  record["episode"].erase("root_step");
+  std::ofstream(old + "/experiment.json") << record.dump(2);
+  for (const auto& f : fs::directory_iterator(old))
+    if (f.path().filename().string().rfind("run-000-", 0) == 0) fs::remove(f.path());
+  const cli::Result r = cli::run("evolve --resume " + old);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(cli::readFile(old + "/run-000-results.csv"), cli::readFile(plain + "/run-000-results.csv"));
+  EXPECT_EQ(cli::readFile(old + "/run-000-generations.csv"), cli::readFile(plain + "/run-000-generations.csv"));
+  expectUsageError(args + "--module " + moduleWithRootStep(freshDir("root-bad"), "bogus") + " --out " +
+                       freshDir("root-bad"),
+                   "unknown root step 'bogus'; allowed: com-follows-momentum, plain");
+}

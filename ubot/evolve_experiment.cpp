@@ -77,6 +77,7 @@ json description(const Experiment& e) {
   };
   if (in_float) record["episode"]["precision"] = "float";
   if (in_reference) record["episode"]["engine"] = oracle.engineName();
+  if (oracle.robot().model.options.com_follows_momentum) record["episode"]["root_step"] = "com-follows-momentum";
   return record;
 }
 
@@ -148,6 +149,7 @@ Experiment resolveExperiment(const EvolveOptions& given) {
 
   Robot robot = buildNamedRobot(d, o.robot);
   robot.model.options.precision = parsePrecision(o.precision, "--precision");
+  if (o.plain_root_step) robot.model.options.com_follows_momentum = false;
   if (!robot.config.file.empty()) {
     e.robot_file = absolute(robot.config.file);
     e.robot_hash = search::fnv1a64Hex(search::readWholeFile(e.robot_file, "--robot"));
@@ -229,6 +231,13 @@ EvolveOptions optionsFromJson(const json& j, const std::string& file) {
   return o;
 }
 
+EvolveOptions storedExperimentOptions(const json& record, const std::string& file) {
+  if (!record.contains("options")) bad(file + ": no field 'options'");
+  EvolveOptions o = optionsFromJson(record.at("options"), file);
+  o.plain_root_step = !(record.contains("episode") && record.at("episode").contains("root_step"));
+  return o;
+}
+
 Experiment experimentToResume(const EvolveOptions& given) {
   const std::string dir = given.resume;
   if (!given.out.empty() && std::filesystem::path(given.out).lexically_normal() !=
@@ -252,7 +261,7 @@ Experiment experimentToResume(const EvolveOptions& given) {
           "); leave it out to resume, or start a new experiment with --out");
   }
   const std::string file = dir + "/experiment.json";
-  Experiment e = resolveExperiment(optionsFromJson(stored["options"], file));
+  Experiment e = resolveExperiment(storedExperimentOptions(stored, file));
   search::checkRecordMatches(stored, e.plan, file);
   return e;
 }

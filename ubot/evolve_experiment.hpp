@@ -33,6 +33,10 @@ struct EvolveOptions {
   std::string module_file;        // "": the default module file
   std::string precision = "double";  // the engine's lanes: double or float (ubot/precision.hpp)
   std::string engine = kOwnEngine;   // or a reference engine (ubot/episode_engine.hpp)
+  // Not an option: set on resuming an experiment recorded before the
+  // COM-following root step (its record has no episode.root_step), so that it
+  // goes on with the plain step and the bits it began with.
+  bool plain_root_step = false;
   std::string out;                // a new experiment's directory
   std::string resume;             // or the directory of one to continue
   int threads = 0;                // 0: every core
@@ -64,6 +68,10 @@ Experiment resolveExperiment(const EvolveOptions& given);
 // without the dashes), and back.
 nlohmann::json givenOptionsJson(const EvolveOptions& o);
 EvolveOptions optionsFromJson(const nlohmann::json& options, const std::string& file);
+
+// The options of a stored experiment record (experiment.json), with the root
+// step it was evolved with: what re-simulates its gaits as they were.
+EvolveOptions storedExperimentOptions(const nlohmann::json& record, const std::string& file);
 
 // The experiment stored in given.resume, checked against the options given
 // again; or a new one in given.out (created; it must not hold one yet).

@@ -18,8 +18,7 @@ namespace {
 // Each complete run's best gait, re-simulated (in parallel: the episodes are independent).
 json bestGaitReplays(const search::ExperimentSummary& s, std::size_t experiment, const std::string& name) {
   const std::string file = s.dir + "/experiment.json";
-  if (!s.record.contains("options")) throw InputError(file + ": no field 'options'");
-  const Experiment e = resolveExperiment(optionsFromJson(s.record.at("options"), file));
+  const Experiment e = resolveExperiment(storedExperimentOptions(s.record, file));
   const FitnessOracle& oracle = *e.oracle;
   std::vector<const search::RunSummary*> runs;
   for (const search::RunSummary& r : s.runs)

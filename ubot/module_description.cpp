@@ -140,6 +140,10 @@ ModuleDescription parseModuleDescription(const std::string& text, const std::str
   o.limit_stiffness = eng.at("limit_stiffness").positive();
   o.limit_damping = eng.at("limit_damping").nonNegative();
   o.max_speed = eng.at("max_speed").positive();
+  // Optional: module files from before it have the default.
+  if (eng.has("root_step"))
+    o.com_follows_momentum = eng.at("root_step").oneOf({"com-follows-momentum", "plain"}, "root step") ==
+                             "com-follows-momentum";
   return d;
 }
 

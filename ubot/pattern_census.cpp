@@ -11,9 +11,7 @@ namespace ubot {
 ExperimentPatterns experimentPatterns(const std::string& dir, std::size_t top) {
   const search::ExperimentSummary summary = search::readExperiment(dir, top);
   const std::string file = dir + "/experiment.json";
-  if (!summary.record.contains("options")) throw InputError(file + ": no field 'options'");
-  EvolveOptions options = optionsFromJson(summary.record.at("options"), file);
-  const Experiment e = resolveExperiment(options);
+  const Experiment e = resolveExperiment(storedExperimentOptions(summary.record, file));
   const FitnessOracle& oracle = *e.oracle;
   const std::vector<Pattern>& all = allPatterns();
 

@@ -93,7 +93,7 @@ ClaimResult decide(const VerdictReport& r, const GridClaim& c) {
     for (const std::string& name : c.experiments) {
       const ExperimentResult& e = resultNamed(r, name);
       if (!e.patterns) continue;
-      const Experiment x = resolveExperiment(optionsFromJson(e.figures.summary.record.at("options"), e.dir));
+      const Experiment x = resolveExperiment(storedExperimentOptions(e.figures.summary.record, e.dir));
       const auto& runs = e.figures.summary.runs;
       std::size_t k = 0;
       for (const search::RunSummary& run : runs) {
