@@ -73,6 +73,18 @@ class PeerEpisodeEngine final : public ubot::EpisodeEngine {
 
 }  // namespace
 
+const PeerEngine& builtPeer(const std::string& name, const std::string& option) {
+  static const std::vector<PeerEngine> peers = peerEngines();
+  std::string names;
+  for (const PeerEngine& p : peers) {
+    names += (names.empty() ? "" : ", ") + p.name;
+    if (p.name != name) continue;
+    if (!p.built) throw ubot::InputError(option + " " + name + ": not built into this ubot; " + p.how_to_get);
+    return p;
+  }
+  throw ubot::InputError(option + " '" + name + "': allowed " + names);
+}
+
 std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(const PeerEngine& p, const ubot::Robot& r) {
   return std::make_shared<PeerEpisodeEngine>(p.setup(r));
 }

@@ -5,11 +5,16 @@
 // servo law, the controller's targets every step) with the COG sampled as our
 // episodes sample it.
 #include <memory>
+#include <string>
 
 #include "peer_engines.hpp"
 #include "ubot/episode_engine.hpp"
 
 namespace bench {
+
+// The peer of this name, built into this ubot; InputError naming `option`
+// (e.g. "--reference") and the peers, or saying how to get a missing one.
+const PeerEngine& builtPeer(const std::string& name, const std::string& option);
 
 // Peer p (built) as the episode engine of robot r.
 std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(const PeerEngine& p, const ubot::Robot& r);

@@ -8,24 +8,10 @@
 
 namespace validation {
 
-namespace {
-
-const bench::PeerEngine& builtPeer(const std::string& name) {
-  static const std::vector<bench::PeerEngine> peers = bench::peerEngines();
-  for (const bench::PeerEngine& p : peers) {
-    if (p.name != name) continue;
-    if (!p.built) throw ubot::InputError("--reference " + name + ": not built into this ubot; " + p.how_to_get);
-    return p;
-  }
-  throw ubot::InputError("--reference '" + name + "': allowed bullet, mujoco");
-}
-
-}  // namespace
-
 GaitResult compareGaits(const ubot::Robot& r, ubot::ControllerType c, int count, std::uint64_t seed, double dt,
                         double seconds, double sample_period, const std::string& reference,
                         const std::function<void(int)>& progress) {
-  const bench::PeerEngine& peer = builtPeer(reference);
+  const bench::PeerEngine& peer = bench::builtPeer(reference, "--reference");
   const std::size_t G = ubot::geneRanges(c, r).size();
   const std::vector<double> genes = randomGenes(c, r, count, seed);
   ubot::Robot full = r, half = r;

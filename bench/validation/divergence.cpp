@@ -56,15 +56,6 @@ std::vector<ubot::EpisodeResult> referenceEpisodes(const bench::PeerEngine& peer
   return bench::peerEpisodeEngine(peer, r)->run(r, c, genes, count, es);
 }
 
-const bench::PeerEngine& builtPeer(const std::string& name) {
-  static const std::vector<bench::PeerEngine> peers = bench::peerEngines();
-  for (const bench::PeerEngine& p : peers)
-    if (p.name == name) {
-      if (!p.built) throw ubot::InputError("--reference " + name + ": not built into this ubot; " + p.how_to_get);
-      return p;
-    }
-  throw ubot::InputError("--reference '" + name + "': allowed bullet, mujoco");
-}
 
 }  // namespace
 
@@ -87,7 +78,7 @@ std::string divergencePairName(int pair, const std::string& reference) {
 DivergenceResult measureDivergence(const ubot::Robot& r, ubot::ControllerType c, int count, std::uint64_t seed,
                                    double seconds, const std::string& reference, const DivergenceSettings& s,
                                    const std::function<void(int)>& progress) {
-  const bench::PeerEngine& peer = builtPeer(reference);
+  const bench::PeerEngine& peer = bench::builtPeer(reference, "--reference");
   const std::vector<ubot::GeneRange> ranges = ubot::geneRanges(c, r);
   const std::size_t G = ranges.size();
   const std::vector<double> genes = randomGenes(c, r, count, seed);
