@@ -7,15 +7,20 @@
 
 namespace ubot {
 
-std::vector<EpisodeResult> runEpisodes(const Robot& r, ControllerType c, const std::vector<double>& genes,
-                                       int count, const EpisodeSettings& set, const StepObserver& observe) {
-  const engine::Model& m = r.model;
+void checkGeneRows(ControllerType c, const Robot& r, const std::vector<double>& genes, int count) {
   checkControllerFits(c, r);
   const std::size_t G = geneRanges(c, r).size();
   if (count < 1 || genes.size() != G * static_cast<std::size_t>(count))
     throw InputError("episodes: expected " + std::to_string(count) + " x " + std::to_string(G) + " genes");
   for (int l = 0; l < count; ++l)
     checkGenes(c, r, std::vector<double>(genes.begin() + l * G, genes.begin() + (l + 1) * G));
+}
+
+std::vector<EpisodeResult> runEpisodes(const Robot& r, ControllerType c, const std::vector<double>& genes,
+                                       int count, const EpisodeSettings& set, const StepObserver& observe) {
+  const engine::Model& m = r.model;
+  checkGeneRows(c, r, genes, count);
+  const std::size_t G = geneRanges(c, r).size();
 
   engine::BatchState s(m, count);
   engine::RobotKinematics kin0(m);

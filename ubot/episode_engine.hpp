@@ -19,8 +19,9 @@ class EpisodeEngine {
  public:
   virtual ~EpisodeEngine() = default;
   virtual std::string name() const = 0;
-  // As runEpisodes (genes checked the same way, one row per robot); every
-  // robot's result is the same whatever the batch and the thread count.
+  // As runEpisodes (genes checked the same way, one row per robot), for the
+  // robot the engine was made for; every robot's result is the same whatever
+  // the batch and the thread count.
   virtual std::vector<EpisodeResult> run(const Robot& r, ControllerType c, const std::vector<double>& genes,
                                          int count, const EpisodeSettings& s) const = 0;
 };

@@ -21,11 +21,8 @@ class PeerEpisodeEngine final : public ubot::EpisodeEngine {
 
   std::vector<ubot::EpisodeResult> run(const ubot::Robot& r, ubot::ControllerType c, const std::vector<double>& genes,
                                        int count, const ubot::EpisodeSettings& s) const override {
+    ubot::checkGeneRows(c, r, genes, count);
     const std::size_t G = ubot::geneRanges(c, r).size();
-    if (count < 1 || genes.size() != G * static_cast<std::size_t>(count))
-      throw ubot::InputError("episodes: expected " + std::to_string(count) + " x " + std::to_string(G) + " genes");
-    for (int l = 0; l < count; ++l)
-      ubot::checkGenes(c, r, std::vector<double>(genes.begin() + l * G, genes.begin() + (l + 1) * G));
     std::vector<ubot::EpisodeResult> out(count);
     tbb::parallel_for(0, count, [&](int l) { out[l] = episode(r, c, genes.data() + l * G, s); });
     return out;
