@@ -128,14 +128,15 @@ V6<T> spatialMomentumW(const Model& m, const TreeData<T>& t) {
 }
 
 template <class T>
-V3<T> centerOfMassL(const Model& m, const TreeData<T>& t) {
+V3<T> massMomentL(const Model& m, const TreeData<T>& t) {
   V3<T> sum = zero3<T>();
-  double mass = 0;
-  for (int i = 0; i < m.numBodies(); ++i) {
-    sum = sum + m.inertia[i].mass * (mul(t.R[i], m.inertia[i].com) + t.p[i]);
-    mass += m.inertia[i].mass;
-  }
-  return (1.0 / mass) * sum;
+  for (int i = 0; i < m.numBodies(); ++i) sum = sum + m.inertia[i].mass * (mul(t.R[i], m.inertia[i].com) + t.p[i]);
+  return sum;
+}
+
+template <class T>
+V3<T> centerOfMassL(const Model& m, const TreeData<T>& t) {
+  return (1.0 / m.total_mass) * massMomentL(m, t);
 }
 
 template <class T>
@@ -204,6 +205,7 @@ RobotState robotState(const TreeState<double>& x) {
   template V6<T> externalForceL(const Model&, const TreeData<T>&);                       \
   template void conserveMomentumL(const Model&, TreeData<T>&, const V6<T>&);            \
   template V6<T> externalForceW(const Model&, const TreeData<T>&);                       \
+  template V3<T> massMomentL(const Model&, const TreeData<T>&);                          \
   template V3<T> centerOfMassL(const Model&, const TreeData<T>&);                        \
   template void conserveMomentum(const Model&, TreeData<T>&, const V6<T>&);
 UBOT_TREE_KINEMATICS(double)

@@ -42,11 +42,7 @@ Vec3 RobotKinematics::comVelocityW(int body) const {
 }
 
 Vec3 RobotKinematics::centerOfMass() const {
-  const Model& m = *m_;
-  V3<double> sum = zero3<double>();
-  for (int i = 0; i < m.numBodies(); ++i)
-    sum = sum + m.inertia[i].mass * (mul(t_.R[i], m.inertia[i].com) + t_.p[i]);
-  return toEigen(sum) / m.total_mass + toEigen(t_.origin);
+  return toEigen(massMomentL(*m_, t_)) / m_->total_mass + toEigen(t_.origin);
 }
 
 double RobotKinematics::kineticEnergy() const {

@@ -99,7 +99,10 @@ void conserveMomentum(const Model& m, TreeData<T>& t, const algebra::V6<T>& mome
 template <class T>
 void conserveMomentumL(const Model& m, TreeData<T>& t, const algebra::V6<T>& momentum);
 
-// The centre of mass in L (W's axes, the root origin's position subtracted).
+// The first mass moment in L, the sum of m_i c_i (W's axes, about the root
+// origin), and the centre of mass in L, that over the total mass.
+template <class T>
+algebra::V3<T> massMomentL(const Model& m, const TreeData<T>& t);
 template <class T>
 algebra::V3<T> centerOfMassL(const Model& m, const TreeData<T>& t);
 

@@ -35,10 +35,6 @@ class MujocoPeer final : public PeerRobot {
   peers::MujocoRobot robot_;
 };
 
-}  // namespace
-
-namespace {
-
 peers::MujocoSettings withTimeconst(double timeconst) {
   peers::MujocoSettings s;
   s.contact_timeconst = s.limit_timeconst = timeconst;

@@ -88,14 +88,15 @@ std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(const PeerEngine& p
 
 void registerPeerEpisodeEngines() {
   for (const PeerEngine& p : peerEngines()) {
-    ubot::registerEpisodeEngine(p.name, [p](const ubot::Robot& r) -> std::shared_ptr<const ubot::EpisodeEngine> {
-      if (!p.built) throw ubot::InputError("engine " + p.name + ": not built into this ubot; " + p.how_to_get);
+    const std::string name = p.name;
+    ubot::registerEpisodeEngine(name, [name](const ubot::Robot& r) -> std::shared_ptr<const ubot::EpisodeEngine> {
+      const PeerEngine& peer = builtPeer(name, "engine");
       try {
-        return peerEpisodeEngine(p, r);
+        return peerEpisodeEngine(peer, r);
       } catch (const std::invalid_argument& err) {  // Bullet: a model it cannot express
-        throw ubot::InputError("engine " + p.name + ": " + err.what());
+        throw ubot::InputError("engine " + name + ": " + err.what());
       } catch (const std::runtime_error& err) {  // MuJoCo: the exported model did not load
-        throw ubot::InputError("engine " + p.name + ": " + err.what());
+        throw ubot::InputError("engine " + name + ": " + err.what());
       }
     });
   }

@@ -50,12 +50,6 @@ std::vector<ubot::EpisodeResult> oursWithEvents(const ubot::Robot& r, ubot::Cont
   });
 }
 
-std::vector<ubot::EpisodeResult> referenceEpisodes(const bench::PeerEngine& peer, const ubot::Robot& r,
-                                                   ubot::ControllerType c, const std::vector<double>& genes, int count,
-                                                   const ubot::EpisodeSettings& es) {
-  return bench::peerEpisodeEngine(peer, r)->run(r, c, genes, count, es);
-}
-
 
 }  // namespace
 
@@ -99,15 +93,17 @@ DivergenceResult measureDivergence(const ubot::Robot& r, ubot::ControllerType c,
   const auto ours = oursWithEvents(r, c, genes, count, es, events);
   const auto ours_half = ubot::runEpisodes(half, c, genes, count, es);
   const auto ours_nudged = ubot::runEpisodes(r, c, nudged, count, es);
+  // The reference's models, built once (MuJoCo loads its MJCF for each).
+  const auto ref_engine = bench::peerEpisodeEngine(peer, r), ref_half_engine = bench::peerEpisodeEngine(peer, half);
   std::vector<ubot::EpisodeResult> ref, ref_half, ref_nudged;
   for (int first = 0; first < count; first += 20) {  // batches, so that progress can be told
     const int n = std::min(20, count - first);
     const auto rows = [&](const std::vector<double>& g) {
       return std::vector<double>(g.begin() + first * G, g.begin() + (first + n) * G);
     };
-    for (auto& e : referenceEpisodes(peer, r, c, rows(genes), n, es)) ref.push_back(std::move(e));
-    for (auto& e : referenceEpisodes(peer, half, c, rows(genes), n, es)) ref_half.push_back(std::move(e));
-    for (auto& e : referenceEpisodes(peer, r, c, rows(nudged), n, es)) ref_nudged.push_back(std::move(e));
+    for (auto& e : ref_engine->run(r, c, rows(genes), n, es)) ref.push_back(std::move(e));
+    for (auto& e : ref_half_engine->run(half, c, rows(genes), n, es)) ref_half.push_back(std::move(e));
+    for (auto& e : ref_engine->run(r, c, rows(nudged), n, es)) ref_nudged.push_back(std::move(e));
     if (progress) progress(first + n);
   }
 
