@@ -51,6 +51,8 @@ find_package(TBB REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+# Controller expressions (ubot/controller_expression.hpp).
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)

@@ -13,7 +13,7 @@ long BenchCase::steps() const { return std::lround(seconds / robot.model.options
 
 int BenchCase::geneCount() const { return static_cast<int>(ubot::geneRanges(controller, robot).size()); }
 
-std::vector<double> uniformGenes(ubot::ControllerType c, const ubot::Robot& r, int count, std::uint64_t seed) {
+std::vector<double> uniformGenes(const ubot::Controller& c, const ubot::Robot& r, int count, std::uint64_t seed) {
   const std::vector<ubot::GeneRange> ranges = ubot::geneRanges(c, r);
   std::mt19937_64 rng(seed);
   std::vector<double> genes;

@@ -16,7 +16,7 @@ namespace bench {
 
 struct BenchCase {
   ubot::Robot robot;
-  ubot::ControllerType controller = ubot::ControllerType::TwoJointWave;
+  ubot::Controller controller = ubot::ControllerType::TwoJointWave;
   int batch = 20;        // robots, each with its own genes
   int threads = 1;       // for every engine (runBench sets tbb::global_control)
   double seconds = 10;   // episode length
@@ -37,7 +37,7 @@ struct BenchCase {
 
 // count rows of genes, uniform in the controller's gene ranges, drawn row by
 // row and gene by gene from std::mt19937_64(seed) (as the cross-check draws).
-std::vector<double> uniformGenes(ubot::ControllerType c, const ubot::Robot& r, int count, std::uint64_t seed);
+std::vector<double> uniformGenes(const ubot::Controller& c, const ubot::Robot& r, int count, std::uint64_t seed);
 
 // The module's box: the first body of the module file with a collision box;
 // nullptr when none has one.

@@ -19,7 +19,7 @@ namespace bench {
 
 struct FidelityCase {
   ubot::Robot robot;
-  ubot::ControllerType controller = ubot::ControllerType::Wave;
+  ubot::Controller controller = ubot::ControllerType::Wave;
   int count = 1000;  // random controllers, uniform in the gene ranges
   std::uint64_t seed = 1;
   double seconds = 10;

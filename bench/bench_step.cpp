@@ -1,7 +1,8 @@
 // The whole step, engine::step on a batch (with the controller's targets set
 // each step, as in an episode): worm-4/8/16 at batch 1, 8, 20, 64 and 256 on
 // one thread, and worm-8 on two; BM_StepFloat the same with float lanes.
-// BM_ControllerTargets is the targets alone.
+// BM_ControllerTargets is the targets alone; BM_ExpressionTargets the same
+// controller typed as an expression (docs/controllers.md).
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -9,6 +10,7 @@
 
 #include "bench_worms.hpp"
 #include "engine/step.hpp"
+#include "ubot/controller.hpp"
 
 namespace {
 
@@ -74,5 +76,29 @@ void BM_ControllerTargets(benchmark::State& st) {
                                                     benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ControllerTargets)->ArgsProduct({{4, 8, 16}, {20}})->ArgNames({"worm", "batch"});
+
+void BM_ExpressionTargets(benchmark::State& st) {
+  const int modules = static_cast<int>(st.range(0)), batch = static_cast<int>(st.range(1));
+  const ubot::Robot& r = bench::worm(modules);
+  const std::vector<double> genes = bench::wormGenes(r, batch);
+  engine::BatchState s(r.model, batch);
+  ubot::ControllerTargets controller(
+      ubot::parseController("expr:J00 = p1 + p2*sin(w*t + i*p3); J10 = p1 + p2*sin(w*t + i*p3 + p4); "
+                            "p1 in [-pi/2, pi/2]; p2 in [0, pi/2]; p3 in [-pi, pi] periodic; p4 in [-pi, pi] periodic"),
+      r);
+  std::vector<double> t(r.model.numJoints());
+  const std::size_t G = genes.size() / batch;
+  for (auto _ : st) {
+    for (int l = 0; l < batch; ++l) {
+      controller(genes.data() + l * G, s.time, t.data());
+      for (int j = 0; j < r.model.numJoints(); ++j) s.target(j, l) = t[j];
+    }
+    s.time += r.model.options.dt;
+    benchmark::ClobberMemory();
+  }
+  st.counters["robot_steps/s"] = benchmark::Counter(static_cast<double>(st.iterations()) * batch,
+                                                    benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ExpressionTargets)->ArgsProduct({{4, 8, 16}, {20}})->ArgNames({"worm", "batch"});
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "test_models.hpp"
 #include "ubot/controller.hpp"
+#include "ubot/controller_expression.hpp"
 
 namespace {
 std::atomic<bool> counting{false};
@@ -50,6 +51,22 @@ TEST(NoAllocation, StepOfAWalkingWorm) {
     total += allocationsDuring([&] { step(r.model, s); });
   }
   EXPECT_GT(s.contact_points[0], contacts_before);  // the ground contact path ran
+  EXPECT_EQ(total, 0);
+}
+
+// An expression controller's targets: its parsers are compiled when it is made.
+TEST(NoAllocation, ExpressionControllerTargets) {
+  const ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
+  ubot::ControllerTargets targets(
+      ubot::parseController("expr:p1 + p2*sin(w*t + i*p3 + j*p4); J10[3] = p1*cos(w*t); p1 in [-1, 1]; "
+                            "p2 in [0, 1]; p3 in [-pi, pi] periodic; p4 in [-pi, pi] periodic"),
+      r);
+  const double genes[] = {-0.3, 1.2, 0.9, 0.5};
+  std::vector<double> out(r.model.numJoints());
+  const long total = allocationsDuring([&] {
+    for (int k = 0; k < 1000; ++k) targets(genes, 0.001 * k, out.data());
+  });
+  EXPECT_NE(out[r.j10[3]], out[r.j10[2]]);  // both formulas ran
   EXPECT_EQ(total, 0);
 }
 

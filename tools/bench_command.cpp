@@ -35,7 +35,7 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
       "after the other; the figure is the median over the repetitions. Details: docs/performance.md.\n"
       "Example: ubot bench --robot worm-8 --controller two-joint-wave --batch 20 --threads 1 --seconds 10 --peers");
   b->add_option("--robot", o.robot, kRobotHelp)->capture_default_str();
-  b->add_option("--controller", o.controller, "independent, wave or two-joint-wave")->capture_default_str();
+  b->add_option("--controller", o.controller, "independent, wave, two-joint-wave, or an expression 'expr:...' (docs/controllers.md)")->capture_default_str();
   b->add_option("--batch", o.batch, "Robots per episode batch (1 .. 10000)")->capture_default_str();
   b->add_option("--threads", o.threads, "Threads for every engine (1 .. 256)")->capture_default_str();
   b->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");

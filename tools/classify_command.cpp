@@ -22,7 +22,7 @@ void addClassifyCommand(CLI::App& app, ClassifyOptions& o) {
       "Example: ubot classify --robot worm-8 --controller wave --genes -0.3,1.2,0.9 --json");
   c->add_option("--robot", o.robot, kRobotHelp)->capture_default_str();
   c->add_option("--controller", o.controller,
-                "independent, wave or two-joint-wave (default: the robot's; worm-N: wave)");
+                "independent, wave, two-joint-wave, or an expression 'expr:FORMULA; p1 in [lo, hi]; ...' (docs/controllers.md) (default: the robot's; worm-N: wave)");
   c->add_option("--genes", o.genes, "Comma-separated genes, e.g. -0.3,1.2,0.9")->required()->allow_extra_args(false);
   c->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");
   c->add_flag("--json", o.json, "Print {\"pattern\": name, \"features\": {name: number}}");
@@ -39,7 +39,7 @@ int runClassify(const ClassifyOptions& o) {
       ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
   const double seconds = episodeSeconds(o.seconds, d.episode_seconds);
   ubot::Robot robot = ubot::buildNamedRobot(d, o.robot);
-  const ubot::ControllerType c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
+  const ubot::Controller c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
   const std::vector<double> genes = parseNumberList(o.genes, "--genes");
   const ubot::FitnessOracle oracle(std::move(robot), c, {seconds, d.sample_period});
   const ubot::GaitPattern g = ubot::classifyGaits(oracle, genes, 1).front();

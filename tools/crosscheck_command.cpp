@@ -73,7 +73,7 @@ void addCrosscheckCommand(CLI::App& app, CrosscheckOptions& o) {
   cc->add_option("--reference", o.run.reference, "Reference engine: bullet or mujoco")->capture_default_str();
   cc->add_option("--robot", o.run.robot, "Robot: worm-1 .. worm-32, a catalogue name or a configuration file")
       ->capture_default_str();
-  cc->add_option("--controller", o.run.controller, "independent, wave or two-joint-wave (default: the robot's)");
+  cc->add_option("--controller", o.run.controller, "independent, wave, two-joint-wave, or an expression 'expr:FORMULA; p1 in [lo, hi]; ...' (docs/controllers.md) (default: the robot's)");
   cc->add_option("--count", o.run.count, "Random controllers in scenario 4 (>= 2)")->capture_default_str();
   cc->add_option("--seed", o.run.seed, "Seed of the random genes and states (std::mt19937_64)")->capture_default_str();
   cc->add_option("--dt", o.run.dt, "Time step in s (default: the module file's, 0.001)");

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libeigen3-dev libtbb-dev libfcl-dev libccd-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libmuparser-dev
   libbullet-dev libmujoco-dev
   librsvg2-bin liburdfdom-tools clang dpkg-dev
   libjs-three libjs-chart.js chromium-headless-shell libpng-dev

@@ -32,7 +32,7 @@ void addEvolveCommand(CLI::App& app, EvolveArguments& a) {
       "Example: ubot evolve --robot worm-8 --controller wave --algorithm bsb-pso --behaviour 1 --particles 20 "
       "--generations 500 --runs 30 --seed 1 --out bsb-b1");
   c->add_option("--robot", o.robot, kRobotHelp)->capture_default_str();
-  c->add_option("--controller", o.controller, "independent, wave or two-joint-wave (default: the robot's)");
+  c->add_option("--controller", o.controller, "independent, wave, two-joint-wave, or an expression 'expr:FORMULA; p1 in [lo, hi]; ...' (docs/controllers.md) (default: the robot's)");
   c->add_option("--algorithm", o.algorithm, "ob-pso, bsb-pso, spso, hybrid or random (random search, the baseline) (required unless --resume)");
   c->add_option("--behaviour", o.behaviour,
                 "Behaviour vector for novelty and diversity: 1 centre trajectory, 2 speed projection, "

@@ -29,7 +29,7 @@ void addSimCommand(CLI::App& app, SimOptions& o) {
       "Example: ubot sim --robot worm-8 --controller wave --genes -0.3,1.2,0.9");
   sim->add_option("--robot", o.robot, kRobotHelp)->capture_default_str();
   sim->add_option("--controller", o.controller,
-                  "independent, wave or two-joint-wave (default: the robot's; worm-N: wave)");
+                  "independent, wave, two-joint-wave, or an expression 'expr:FORMULA; p1 in [lo, hi]; ...' (docs/controllers.md) (default: the robot's; worm-N: wave)");
   sim->add_option("--genes", o.genes, "Comma-separated genes, e.g. -0.3,1.2,0.9")->required()->allow_extra_args(false);
   sim->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");
   sim->add_option("--dt", o.dt, "Time step in s (default: the module file's, 0.001)");
@@ -71,7 +71,7 @@ int runSim(const SimOptions& o) {
   d.options.precision = ubot::parsePrecision(o.precision, "--precision");
   const double seconds = episodeSeconds(o.seconds, d.episode_seconds);
   const ubot::Robot robot = ubot::buildNamedRobot(d, o.robot);
-  const ubot::ControllerType c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
+  const ubot::Controller c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
   const std::vector<double> genes = parseNumberList(o.genes, "--genes");
   ubot::checkGenes(c, robot, genes);
   const std::shared_ptr<const ubot::EpisodeEngine> reference = ubot::makeEpisodeEngine(o.engine, robot, "--engine");

@@ -18,7 +18,7 @@ void addViewCommand(CLI::App& app, ViewOptions& o) {
             "         ubot view --robot worm-8 --trajectory poses.csv --out gait.html   (poses from ubot sim --trajectory)");
   c->add_option("--robot", o.robot, kRobotHelp)->capture_default_str();
   c->add_option("--controller", o.controller,
-                "independent, wave or two-joint-wave (default: the robot's; worm-N: wave)");
+                "independent, wave, two-joint-wave, or an expression 'expr:FORMULA; p1 in [lo, hi]; ...' (docs/controllers.md) (default: the robot's; worm-N: wave)");
   c->add_option("--genes", o.genes, "Comma-separated genes, e.g. -0.3,1.2,0.9")->allow_extra_args(false);
   c->add_option("--trajectory", o.trajectory, "Replay this file of ubot sim --trajectory instead of simulating --genes");
   c->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");
@@ -32,7 +32,7 @@ int runView(const ViewOptions& o) {
       ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
   const double seconds = episodeSeconds(o.seconds, d.episode_seconds);
   const ubot::Robot robot = ubot::buildNamedRobot(d, o.robot);
-  const ubot::ControllerType c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
+  const ubot::Controller c = o.controller.empty() ? robot.config.controller : ubot::parseController(o.controller);
   ubot::GaitViewInput g;
   g.robot = robot.name;
   g.controller = ubot::controllerName(c);

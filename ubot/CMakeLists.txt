@@ -12,6 +12,7 @@ add_library(ubot_robots
   export_mjcf.cpp
   export_urdf.cpp
   controller.cpp
+  controller_expression.cpp
   precision.cpp
   behaviour.cpp
   episode.cpp
@@ -41,7 +42,7 @@ target_sources(ubot_robots PRIVATE
   html_report.cpp
 )
 target_include_directories(ubot_robots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(ubot_robots PUBLIC ubot_engine ubot_search PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(ubot_robots PUBLIC ubot_engine ubot_search PRIVATE nlohmann_json::nlohmann_json TBB::tbb PkgConfig::MUPARSER)
 # The controllers feed the step: compiled, like the engine, with
 # -ffp-contract=off (here through ubot_engine's PUBLIC options).
 target_compile_definitions(ubot_robots PRIVATE UBOT_DATA_DIR="${UBOT_DATA_DIR}" UBOT_VERSION="${PROJECT_VERSION}")

@@ -69,7 +69,16 @@ Connection readConnection(const ModuleDescription& d, const JsonReader& c, int m
 
 void readController(const JsonReader& r, Configuration& c) {
   r.onlyKeys({"type", "gene_modules", "wave_index", "note"});
-  c.controller = parseController(r.at("type").oneOf(kControllerNames, "controller"));
+  const JsonReader type = r.at("type");
+  if (type.raw().is_string() && type.raw().get<std::string>().rfind("expr:", 0) == 0) {
+    try {
+      c.controller = parseController(type.raw().get<std::string>());
+    } catch (const InputError& e) {
+      type.fail(e.what());
+    }
+  } else {
+    c.controller = parseController(type.oneOf(kControllerNames, "controller"));
+  }
   const int n = static_cast<int>(c.modules.size());
   if (r.has("gene_modules")) {
     const JsonReader g = r.at("gene_modules");

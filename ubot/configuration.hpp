@@ -31,7 +31,7 @@ struct Configuration {
   std::string file;  // where it was read from; "" when generated
   std::vector<ConfigModule> modules;
   std::vector<Connection> connections;
-  ControllerType controller = ControllerType::Wave;
+  Controller controller = ControllerType::Wave;
   std::vector<int> gene_modules;  // eq. 4: modules with their own 3 genes, in gene order
   std::vector<int> wave_index;    // eqs. 5, 10: i of every module
   std::vector<engine::Pose> module_pose;  // zero pose, in module 0's frame (filled by the check)
@@ -54,6 +54,6 @@ void checkConfiguration(const ModuleDescription& d, Configuration& c);
 
 // Whether controller `type` can drive configuration c: "" if it can, else why
 // not and which controllers would.
-std::string controllerMismatch(const Configuration& c, ControllerType type);
+std::string controllerMismatch(const Configuration& c, const Controller& type);
 
 }  // namespace ubot

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "configuration.hpp"
+#include "controller_expression.hpp"
 #include "robot.hpp"
 
 namespace ubot {
@@ -174,11 +175,16 @@ struct Checker {
 
 }  // namespace
 
-std::string controllerMismatch(const Configuration& c, ControllerType type) {
+std::string controllerMismatch(const Configuration& c, const Controller& type) {
   bool any00 = false, any10 = false;
   for (const ConfigModule& m : c.modules) any00 = any00 || m.loco00, any10 = any10 || m.loco10;
   if (!any00) return "no module has a locomotive joint, so no controller can move the robot; make J00 of some module locomotive";
-  if (type == ControllerType::TwoJointWave && !any10)
+  if (type.isExpression()) {
+    std::string why;
+    type.expression()->drivenBy(c, &why);
+    return why;
+  }
+  if (type.type() == ControllerType::TwoJointWave && !any10)
     return "two-joint-wave (eq. 10) drives J00 and J10, but no module has a locomotive J10; allowed here: "
            "independent, wave (or make J10 of some modules locomotive)";
   return "";

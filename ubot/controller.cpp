@@ -3,6 +3,9 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
+
+#include "controller_expression.hpp"
 
 namespace ubot {
 
@@ -11,27 +14,45 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kOmega = 2.0 * kPi;
 }  // namespace
 
-ControllerType parseController(const std::string& name) {
+Controller::Controller(ControllerType type) : type_(type) {
+  if (type == ControllerType::Expression) throw std::logic_error("an expression controller needs its expression");
+}
+
+Controller::Controller(std::shared_ptr<const ControllerExpression> expression)
+    : type_(ControllerType::Expression), expression_(std::move(expression)) {
+  if (!expression_) throw std::logic_error("an expression controller needs its expression");
+}
+
+bool operator==(const Controller& a, const Controller& b) {
+  if (a.type_ != b.type_) return false;
+  return !a.isExpression() || a.expression_->text() == b.expression_->text();
+}
+
+Controller parseController(const std::string& name) {
   if (name == "independent") return ControllerType::Independent;
   if (name == "wave") return ControllerType::Wave;
   if (name == "two-joint-wave") return ControllerType::TwoJointWave;
-  throw InputError("unknown controller '" + name + "'; allowed: independent, wave, two-joint-wave");
+  if (name.rfind("expr:", 0) == 0) return Controller(ControllerExpression::parse(name));
+  throw InputError("unknown controller '" + name +
+                   "'; allowed: independent, wave, two-joint-wave, or an expression expr:... (docs/controllers.md)");
 }
 
-std::string controllerName(ControllerType c) {
-  switch (c) {
+std::string controllerName(const Controller& c) {
+  switch (c.type()) {
     case ControllerType::Independent: return "independent";
     case ControllerType::Wave: return "wave";
     case ControllerType::TwoJointWave: return "two-joint-wave";
+    case ControllerType::Expression: return c.expression()->text();
   }
   return "?";
 }
 
-std::vector<GeneRange> geneRanges(ControllerType c, const Robot& r) {
+std::vector<GeneRange> geneRanges(const Controller& c, const Robot& r) {
+  if (c.isExpression()) return c.expression()->genes();
   const GeneRange p1{"p1", -kPi / 2, kPi / 2}, p2{"p2", 0.0, kPi / 2};
   const GeneRange p3{"p3", -kPi, kPi, true}, p4{"p4", -kPi, kPi, true};  // phases
-  if (c == ControllerType::Wave) return {p1, p2, p3};
-  if (c == ControllerType::TwoJointWave) return {p1, p2, p3, p4};
+  if (c.type() == ControllerType::Wave) return {p1, p2, p3};
+  if (c.type() == ControllerType::TwoJointWave) return {p1, p2, p3, p4};
   std::vector<GeneRange> out;
   for (int i : r.config.gene_modules)
     for (GeneRange g : {p1, p2, p3}) {
@@ -42,12 +63,12 @@ std::vector<GeneRange> geneRanges(ControllerType c, const Robot& r) {
   return out;
 }
 
-void checkControllerFits(ControllerType c, const Robot& r) {
+void checkControllerFits(const Controller& c, const Robot& r) {
   if (const std::string why = controllerMismatch(r.config, c); !why.empty())
     throw InputError("robot " + r.name + ", controller " + controllerName(c) + ": " + why);
 }
 
-void checkGenes(ControllerType c, const Robot& r, const std::vector<double>& genes) {
+void checkGenes(const Controller& c, const Robot& r, const std::vector<double>& genes) {
   checkControllerFits(c, r);
   const std::vector<GeneRange> ranges = geneRanges(c, r);
   if (genes.size() != ranges.size())
@@ -62,7 +83,10 @@ void checkGenes(ControllerType c, const Robot& r, const std::vector<double>& gen
     }
 }
 
-void controllerTargets(ControllerType c, const Robot& r, const double* g, double t, double* targets) {
+namespace {
+
+// Equations 4, 5 and 10.
+void builtInTargets(ControllerType c, const Robot& r, const double* g, double t, double* targets) {
   for (int j = 0; j < r.model.numJoints(); ++j) targets[j] = 0.0;
   const Configuration& cf = r.config;
   if (c == ControllerType::Independent) {
@@ -77,6 +101,27 @@ void controllerTargets(ControllerType c, const Robot& r, const double* g, double
     if (c == ControllerType::TwoJointWave && cf.modules[i].loco10)
       targets[r.j10[i]] = g[0] + g[1] * std::sin(kOmega * t + w * g[2] + g[3]);
   }
+}
+
+}  // namespace
+
+ControllerTargets::ControllerTargets(Controller c, const Robot& r) : c_(std::move(c)), r_(&r) {
+  checkControllerFits(c_, r);
+  if (c_.isExpression()) expression_ = std::make_unique<ExpressionTargets>(*c_.expression(), r);
+}
+
+ControllerTargets::~ControllerTargets() = default;
+ControllerTargets::ControllerTargets(ControllerTargets&&) noexcept = default;
+ControllerTargets& ControllerTargets::operator=(ControllerTargets&&) noexcept = default;
+
+void ControllerTargets::operator()(const double* genes, double t, double* targets) {
+  if (expression_) (*expression_)(genes, t, targets);
+  else builtInTargets(c_.type(), *r_, genes, t, targets);
+}
+
+void controllerTargets(const Controller& c, const Robot& r, const double* genes, double t, double* targets) {
+  if (c.isExpression()) ExpressionTargets(*c.expression(), r)(genes, t, targets);
+  else builtInTargets(c.type(), r, genes, t, targets);
 }
 
 }  // namespace ubot

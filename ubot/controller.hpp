@@ -7,6 +7,9 @@
 // The one-joint equations (4, 5) drive J00 and hold J10 at 0. Eq. 4 gives
 // each of config.gene_modules its own genes, in that order; i in eqs. 5 and 10
 // is config.wave_index (the module's number unless the file says otherwise).
+// Expression controllers (controller_expression.hpp) go through the same
+// functions.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,20 +24,42 @@ struct GeneRange {
   bool periodic = false;  // a phase: lo and hi are the same angle
 };
 
-// "independent", "wave", "two-joint-wave"; throws InputError naming them.
-ControllerType parseController(const std::string& name);
-std::string controllerName(ControllerType c);
-std::vector<GeneRange> geneRanges(ControllerType c, const Robot& r);
+// "independent", "wave", "two-joint-wave" or "expr:..."; throws InputError
+// naming them, or the fault in the expression.
+Controller parseController(const std::string& name);
+// What parseController reads back as c: an expression's text() for one.
+std::string controllerName(const Controller& c);
+std::vector<GeneRange> geneRanges(const Controller& c, const Robot& r);
 
 // Throws InputError when controller c cannot drive robot r (e.g. eq. 10 on a
 // robot without a locomotive J10), naming the controllers that can.
-void checkControllerFits(ControllerType c, const Robot& r);
+void checkControllerFits(const Controller& c, const Robot& r);
 
 // Checks that c fits r, the gene vector's length and every gene within its
 // range. Throws InputError with the gene's name and range.
-void checkGenes(ControllerType c, const Robot& r, const std::vector<double>& genes);
+void checkGenes(const Controller& c, const Robot& r, const std::vector<double>& genes);
 
-// Servo targets of every model joint at time t, for one robot with these genes.
-void controllerTargets(ControllerType c, const Robot& r, const double* genes, double t, double* targets);
+class ExpressionTargets;
+
+// Servo targets of every model joint at time t, for one robot with these
+// genes, in a loop over steps: an expression is compiled once, at
+// construction. Holds state: one per thread (or block of lanes). r must
+// outlive it.
+class ControllerTargets {
+ public:
+  ControllerTargets(Controller c, const Robot& r);
+  ~ControllerTargets();
+  ControllerTargets(ControllerTargets&&) noexcept;
+  ControllerTargets& operator=(ControllerTargets&&) noexcept;
+  void operator()(const double* genes, double t, double* targets);
+
+ private:
+  Controller c_;
+  const Robot* r_;
+  std::unique_ptr<ExpressionTargets> expression_;
+};
+
+// The same for one call (an expression is compiled at every call).
+void controllerTargets(const Controller& c, const Robot& r, const double* genes, double t, double* targets);
 
 }  // namespace ubot

@@ -7,7 +7,7 @@
 
 namespace ubot {
 
-void checkGeneRows(ControllerType c, const Robot& r, const std::vector<double>& genes, int count) {
+void checkGeneRows(const Controller& c, const Robot& r, const std::vector<double>& genes, int count) {
   checkControllerFits(c, r);
   const std::size_t G = geneRanges(c, r).size();
   if (count < 1 || genes.size() != G * static_cast<std::size_t>(count))
@@ -16,7 +16,7 @@ void checkGeneRows(ControllerType c, const Robot& r, const std::vector<double>& 
     checkGenes(c, r, std::vector<double>(genes.begin() + l * G, genes.begin() + (l + 1) * G));
 }
 
-std::vector<EpisodeResult> runEpisodes(const Robot& r, ControllerType c, const std::vector<double>& genes,
+std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, const std::vector<double>& genes,
                                        int count, const EpisodeSettings& set, const StepObserver& observe) {
   const engine::Model& m = r.model;
   checkGeneRows(c, r, genes, count);
@@ -37,14 +37,22 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, ControllerType c, const s
   for (EpisodeResult& e : out) e.cog.reserve(steps / per_sample);
   const int blocks = s.blocks();
   std::vector<std::vector<double>> targets(blocks, std::vector<double>(m.numJoints()));
+  std::vector<ControllerTargets> controllers;  // one per block: an expression's parsers hold state
+  controllers.reserve(blocks);
+  for (int b = 0; b < blocks; ++b) controllers.emplace_back(c, r);
   std::vector<engine::RobotKinematics> kin(blocks, engine::RobotKinematics(m));
   const int width = s.blockWidth();
-  // The controller's targets for lanes [first, first + n) at time t.
-  auto setTargets = [&](int first, int n, double t) {
+  // The controller's targets for lanes [first, first + n) at time t, before
+  // step k. A target that is not a number (an expression's sqrt(-1), say)
+  // fails its robot there: the servo's clamp would turn it into a limit.
+  auto setTargets = [&](int first, int n, double t, long k) {
     std::vector<double>& tg = targets[first / width];
     for (int l = first; l < first + n; ++l) {
-      controllerTargets(c, r, genes.data() + l * G, t, tg.data());
-      for (int j = 0; j < m.numJoints(); ++j) s.target(j, l) = tg[j];
+      if (s.failed[l]) continue;
+      controllers[first / width](genes.data() + l * G, t, tg.data());
+      bool finite = true;
+      for (int j = 0; j < m.numJoints(); ++j) finite = finite && std::isfinite(tg[j]), s.target(j, l) = tg[j];
+      if (!finite) s.failed[l] = 1, s.failed_step[l] = k - 1;
     }
   };
   auto sample = [&](int first, int n, long k) {
@@ -57,14 +65,14 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, ControllerType c, const s
   };
   if (observe) {  // the whole batch after every step: one step at a time
     for (long k = 0; k < steps; ++k) {
-      setTargets(0, count, s.time);
+      setTargets(0, count, s.time, k);
       engine::step(m, s);
       observe(s);
       sample(0, count, k);
     }
   } else {  // every block runs its whole episode as one task
     engine::runBlocks(
-        m, s, steps, [&](int first, int n, long, double t) { setTargets(first, n, t); },
+        m, s, steps, [&](int first, int n, long k, double t) { setTargets(first, n, t, k); },
         [&](int first, int n, long k, double) { sample(first, n, k); });
   }
   for (int l = 0; l < count; ++l) {

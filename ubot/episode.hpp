@@ -27,11 +27,11 @@ using StepObserver = std::function<void(const engine::BatchState&)>;
 
 // Checks that genes holds count >= 1 rows of geneRanges(c, r).size() values,
 // each row within its ranges (InputError naming the gene otherwise).
-void checkGeneRows(ControllerType c, const Robot& r, const std::vector<double>& genes, int count);
+void checkGeneRows(const Controller& c, const Robot& r, const std::vector<double>& genes, int count);
 
 // genes: count rows of geneRanges(c, r).size() values, row-major. The
 // genes are checked (InputError on a bad one).
-std::vector<EpisodeResult> runEpisodes(const Robot& r, ControllerType c, const std::vector<double>& genes,
+std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, const std::vector<double>& genes,
                                        int count, const EpisodeSettings& s, const StepObserver& observe = {});
 
 }  // namespace ubot

@@ -22,7 +22,7 @@ class EpisodeEngine {
   // As runEpisodes (genes checked the same way, one row per robot), for the
   // robot the engine was made for; every robot's result is the same whatever
   // the batch and the thread count.
-  virtual std::vector<EpisodeResult> run(const Robot& r, ControllerType c, const std::vector<double>& genes,
+  virtual std::vector<EpisodeResult> run(const Robot& r, const Controller& c, const std::vector<double>& genes,
                                          int count, const EpisodeSettings& s) const = 0;
 };
 

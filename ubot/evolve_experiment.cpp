@@ -154,7 +154,7 @@ Experiment resolveExperiment(const EvolveOptions& given) {
     e.robot_file = absolute(robot.config.file);
     e.robot_hash = search::fnv1a64Hex(search::readWholeFile(e.robot_file, "--robot"));
   }
-  const ControllerType controller =
+  const Controller controller =
       o.controller.empty() ? robot.config.controller : parseController(o.controller);
   o.controller = controllerName(controller);
   std::shared_ptr<const EpisodeEngine> engine = makeEpisodeEngine(o.engine, robot, "--engine");
@@ -245,7 +245,9 @@ Experiment experimentToResume(const EvolveOptions& given) {
     bad("--out " + given.out + " differs from --resume " + dir + "; give only --resume DIR");
   const json stored = search::readExperimentRecord(dir);
   // Options given again must agree with the experiment's.
-  const json given_values = givenOptionsJson(given);
+  EvolveOptions canonical = given;  // an expression as the record writes it
+  if (!given.controller.empty()) canonical.controller = controllerName(parseController(given.controller));
+  const json given_values = givenOptionsJson(canonical);
   const json& stored_values = stored.at("options");
   for (const std::string& name : given.given) {
     if (!given_values.contains(name)) continue;  // resume, out, threads, concurrent-runs

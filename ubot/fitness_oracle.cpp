@@ -5,7 +5,7 @@
 
 namespace ubot {
 
-FitnessOracle::FitnessOracle(Robot robot, ControllerType controller, EpisodeSettings settings,
+FitnessOracle::FitnessOracle(Robot robot, Controller controller, EpisodeSettings settings,
                              std::shared_ptr<const EpisodeEngine> engine)
     : robot_(std::move(robot)), controller_(controller), settings_(settings), engine_(std::move(engine)) {
   checkControllerFits(controller_, robot_);

@@ -30,11 +30,11 @@ class FitnessOracle {
   // Checks that the controller fits the robot (InputError otherwise). engine:
   // nullptr for ours, or a reference engine made for this robot
   // (makeEpisodeEngine).
-  FitnessOracle(Robot robot, ControllerType controller, EpisodeSettings settings,
+  FitnessOracle(Robot robot, Controller controller, EpisodeSettings settings,
                 std::shared_ptr<const EpisodeEngine> engine = nullptr);
 
   const Robot& robot() const { return robot_; }
-  ControllerType controller() const { return controller_; }
+  const Controller& controller() const { return controller_; }
   const EpisodeSettings& settings() const { return settings_; }
   const std::vector<GeneRange>& geneRanges() const { return ranges_; }
   int geneCount() const { return static_cast<int>(ranges_.size()); }
@@ -50,7 +50,7 @@ class FitnessOracle {
 
  private:
   Robot robot_;
-  ControllerType controller_;
+  Controller controller_;
   EpisodeSettings settings_;
   std::vector<GeneRange> ranges_;
   std::shared_ptr<const EpisodeEngine> engine_;

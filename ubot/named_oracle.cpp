@@ -13,7 +13,7 @@ FitnessOracle makeOracle(const OracleChoice& choice) {
   const double seconds = checkedEpisodeSeconds(choice.seconds, d.episode_seconds, "seconds");
   Robot robot = buildNamedRobot(d, choice.robot);
   robot.model.options.precision = parsePrecision(choice.precision);
-  const ControllerType c = choice.controller.empty() ? robot.config.controller : parseController(choice.controller);
+  const Controller c = choice.controller.empty() ? robot.config.controller : parseController(choice.controller);
   std::shared_ptr<const EpisodeEngine> engine = makeEpisodeEngine(choice.engine, robot);
   return FitnessOracle(std::move(robot), c, {seconds, d.sample_period}, std::move(engine));
 }

@@ -12,7 +12,7 @@ engine::Vec3 meanBoxCentre(const TrajectorySample& s) {
   return s.boxes.empty() ? c : engine::Vec3(c / static_cast<double>(s.boxes.size()));
 }
 
-Trajectory sampleTrajectory(const Robot& r, ControllerType c, const double* genes, const EpisodeSettings& set) {
+Trajectory sampleTrajectory(const Robot& r, const Controller& c, const double* genes, const EpisodeSettings& set) {
   const engine::Model& m = r.model;
   const std::vector<double> row(genes, genes + geneRanges(c, r).size());
   Trajectory out;

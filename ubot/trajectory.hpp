@@ -36,6 +36,6 @@ engine::Vec3 meanBoxCentre(const TrajectorySample& s);
 // One episode of robot r under controller c with genes (geneRanges(c, r).size()
 // values) from rest, sampled at t = 0 and every 1/kTrajectoryRate s after
 // (rounded to whole steps). InputError for bad genes.
-Trajectory sampleTrajectory(const Robot& r, ControllerType c, const double* genes, const EpisodeSettings& s);
+Trajectory sampleTrajectory(const Robot& r, const Controller& c, const double* genes, const EpisodeSettings& s);
 
 }  // namespace ubot

@@ -21,8 +21,9 @@ struct Episode {
     const double dt = c.robot.model.options.dt;
     const double* genes = c.genesOf(index);
     const long steps = c.steps();
+    ubot::ControllerTargets controller(c.controller, c.robot);
     for (long k = 0; k < steps; ++k) {
-      ubot::controllerTargets(c.controller, c.robot, genes, k * dt, targets.data());
+      controller(genes, k * dt, targets.data());
       robot->step(targets.data());
       if (!robot->healthy()) {
         failed = true;

@@ -19,7 +19,7 @@ class PeerEpisodeEngine final : public ubot::EpisodeEngine {
   explicit PeerEpisodeEngine(PeerSetup setup) : setup_(std::move(setup)) {}
   std::string name() const override { return setup_.engine; }
 
-  std::vector<ubot::EpisodeResult> run(const ubot::Robot& r, ubot::ControllerType c, const std::vector<double>& genes,
+  std::vector<ubot::EpisodeResult> run(const ubot::Robot& r, const ubot::Controller& c, const std::vector<double>& genes,
                                        int count, const ubot::EpisodeSettings& s) const override {
     ubot::checkGeneRows(c, r, genes, count);
     const std::size_t G = ubot::geneRanges(c, r).size();
@@ -31,7 +31,7 @@ class PeerEpisodeEngine final : public ubot::EpisodeEngine {
  private:
   // One robot from rest. A failed robot keeps its last sample before the
   // failure for the samples after it (a peer may reset a failed state).
-  ubot::EpisodeResult episode(const ubot::Robot& r, ubot::ControllerType c, const double* genes,
+  ubot::EpisodeResult episode(const ubot::Robot& r, const ubot::Controller& c, const double* genes,
                               const ubot::EpisodeSettings& s) const {
     const double dt = r.model.options.dt;
     const long steps = std::lround(s.seconds / dt);
@@ -39,18 +39,21 @@ class PeerEpisodeEngine final : public ubot::EpisodeEngine {
     std::unique_ptr<PeerRobot> robot = setup_.make();
     const engine::Vec3 cog0 = robot->centerOfMass();
     std::vector<double> targets(r.model.numJoints());
+    ubot::ControllerTargets controller(c, r);
     ubot::EpisodeResult e;
     DepthStats ground, self;
     double contacts = 0;
     for (long k = 0; k < steps; ++k) {
       if (!e.failed) {
-        ubot::controllerTargets(c, r, genes, k * dt, targets.data());
-        robot->step(targets.data());
-        if (robot->healthy()) {
+        controller(genes, k * dt, targets.data());
+        bool finite = true;  // as in ours: a target that is not a number fails the robot
+        for (double x : targets) finite = finite && std::isfinite(x);
+        if (finite) robot->step(targets.data());
+        if (finite && robot->healthy()) {
           contacts += robot->countContacts(ground, self);
         } else {
           e.failed = true;
-          e.failed_time = (k + 1) * dt;
+          e.failed_time = (finite ? k + 1 : k) * dt;
         }
       }
       if ((k + 1) % per_sample != 0) continue;

@@ -19,7 +19,7 @@ using peers::BulletSettings;
 
 // Count rows of random genes, uniform in the spec's gene ranges, from a
 // std::mt19937_64 seeded with `seed`; row-major.
-std::vector<double> randomGenes(ubot::ControllerType c, const ubot::Robot& r, int count, std::uint64_t seed);
+std::vector<double> randomGenes(const ubot::Controller& c, const ubot::Robot& r, int count, std::uint64_t seed);
 
 // 1. Model identity: random root poses, velocities and joint states set in
 // both engines; every builder body's pose, every body's velocity and the COG.
@@ -50,12 +50,12 @@ struct FreeFlightResult {
   // the continuous problem (released at rest, uniform gravity).
   double ours_momentum = 0, bullet_momentum = 0;
 };
-FreeFlightResult checkFreeFlight(const ubot::Robot& r, ubot::ControllerType c, const std::vector<double>& genes,
+FreeFlightResult checkFreeFlight(const ubot::Robot& r, const ubot::Controller& c, const std::vector<double>& genes,
                                  double dt, double seconds, const BulletSettings& bs = {}, bool gravity = true,
                                  bool fixed_base = false);
 // Genes for scenario 2: from the spec's ranges but |offset| + amplitude <= 1 rad,
 // so that no joint limit acts.
-std::vector<double> freeFlightGenes(ubot::ControllerType c, const ubot::Robot& r, std::uint64_t seed);
+std::vector<double> freeFlightGenes(const ubot::Controller& c, const ubot::Robot& r, std::uint64_t seed);
 
 // 3. One box on the ground against the analytic answers.
 struct ContactCase {
@@ -83,7 +83,7 @@ struct GaitResult {
 };
 // `progress`, if set, is called with the number of controllers done (in
 // steps of the batches it runs). InputError when the reference is not built.
-GaitResult compareGaits(const ubot::Robot& r, ubot::ControllerType c, int count, std::uint64_t seed, double dt,
+GaitResult compareGaits(const ubot::Robot& r, const ubot::Controller& c, int count, std::uint64_t seed, double dt,
                         double seconds, double sample_period, const std::string& reference = "bullet",
                         const std::function<void(int)>& progress = {});
 

@@ -8,7 +8,7 @@
 
 namespace validation {
 
-GaitResult compareGaits(const ubot::Robot& r, ubot::ControllerType c, int count, std::uint64_t seed, double dt,
+GaitResult compareGaits(const ubot::Robot& r, const ubot::Controller& c, int count, std::uint64_t seed, double dt,
                         double seconds, double sample_period, const std::string& reference,
                         const std::function<void(int)>& progress) {
   const bench::PeerEngine& peer = bench::builtPeer(reference, "--reference");

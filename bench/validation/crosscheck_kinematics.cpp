@@ -14,11 +14,11 @@ namespace validation {
 using engine::Mat3;
 using engine::Vec3;
 
-std::vector<double> randomGenes(ubot::ControllerType c, const ubot::Robot& r, int count, std::uint64_t seed) {
+std::vector<double> randomGenes(const ubot::Controller& c, const ubot::Robot& r, int count, std::uint64_t seed) {
   return bench::uniformGenes(c, r, count, seed);  // the same draw as `ubot bench`
 }
 
-std::vector<double> freeFlightGenes(ubot::ControllerType c, const ubot::Robot& r, std::uint64_t seed) {
+std::vector<double> freeFlightGenes(const ubot::Controller& c, const ubot::Robot& r, std::uint64_t seed) {
   std::vector<double> genes = randomGenes(c, r, 1, seed);
   const std::vector<ubot::GeneRange> ranges = ubot::geneRanges(c, r);
   // Offsets (p1) from [-pi/2, pi/2] to [-0.5, 0.5] and amplitudes (p2) from
@@ -101,7 +101,7 @@ double momentumAboutCom(const engine::RobotKinematics& ws) {
 
 }  // namespace
 
-FreeFlightResult checkFreeFlight(const ubot::Robot& r, ubot::ControllerType c, const std::vector<double>& genes,
+FreeFlightResult checkFreeFlight(const ubot::Robot& r, const ubot::Controller& c, const std::vector<double>& genes,
                                  double dt, double seconds, const BulletSettings& bs, bool gravity,
                                  bool fixed_base) {
   ubot::Robot free = r;
@@ -126,8 +126,9 @@ FreeFlightResult checkFreeFlight(const ubot::Robot& r, ubot::ControllerType c, c
   out.seconds = seconds;
   std::vector<double> targets(m.numJoints());
   const long steps = std::lround(seconds / dt);
+  ubot::ControllerTargets controller(c, free);
   for (long k = 1; k <= steps; ++k) {
-    ubot::controllerTargets(c, free, genes.data(), (k - 1) * dt, targets.data());
+    controller(genes.data(), (k - 1) * dt, targets.data());
     for (int j = 0; j < m.numJoints(); ++j) ours.target(j, 0) = targets[j];
     engine::step(m, ours);
     bullet.step(targets.data());

@@ -20,7 +20,7 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 struct Setup {
   ubot::ModuleDescription module;
   ubot::Robot robot;
-  ubot::ControllerType controller;
+  ubot::Controller controller;
   double seconds = 0;
 };
 

@@ -25,7 +25,7 @@ double partingTime(const std::vector<ubot::CogSample>& a, const std::vector<ubot
 }
 
 // Our episodes with the events of every sample period, per robot.
-std::vector<ubot::EpisodeResult> oursWithEvents(const ubot::Robot& r, ubot::ControllerType c,
+std::vector<ubot::EpisodeResult> oursWithEvents(const ubot::Robot& r, const ubot::Controller& c,
                                                 const std::vector<double>& genes, int count,
                                                 const ubot::EpisodeSettings& es,
                                                 std::vector<std::vector<unsigned>>& events) {
@@ -69,7 +69,7 @@ std::string divergencePairName(int pair, const std::string& reference) {
   }
 }
 
-DivergenceResult measureDivergence(const ubot::Robot& r, ubot::ControllerType c, int count, std::uint64_t seed,
+DivergenceResult measureDivergence(const ubot::Robot& r, const ubot::Controller& c, int count, std::uint64_t seed,
                                    double seconds, const std::string& reference, const DivergenceSettings& s,
                                    const std::function<void(int)>& progress) {
   const bench::PeerEngine& peer = bench::builtPeer(reference, "--reference");

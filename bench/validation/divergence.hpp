@@ -57,7 +57,7 @@ struct DivergenceResult {
 };
 
 // `progress`, if set, hears the number of controllers done.
-DivergenceResult measureDivergence(const ubot::Robot& r, ubot::ControllerType c, int count, std::uint64_t seed,
+DivergenceResult measureDivergence(const ubot::Robot& r, const ubot::Controller& c, int count, std::uint64_t seed,
                                    double seconds, const std::string& reference, const DivergenceSettings& s = {},
                                    const std::function<void(int)>& progress = {});
 
