@@ -1,9 +1,10 @@
-# The PSO family: OB-PSO, BSB-PSO (novelty), SPSO, hybrid, and random search;
+# The PSO family: OB-PSO, BSB-PSO (novelty), SPSO, hybrid, random search, and MAP-Elites;
 # resumable runs, experiments of replicate runs saved every generation,
 # statistics and verdicts. It knows nothing about physics: problems come in through search/problem.hpp.
 add_library(ubot_search
   config.cpp
   config_json.cpp
+  elite_grid.cpp
   experiment.cpp
   experiment_comparison.cpp
   experiment_reader.cpp
@@ -21,6 +22,7 @@ add_library(ubot_search
   species.cpp
   stats.cpp
   swarm.cpp
+  variation.cpp
   verdicts.cpp
 )
 # Headers are included as "search/....hpp".

@@ -8,12 +8,13 @@
 namespace ubot::search {
 namespace {
 
-constexpr std::array<std::pair<Algorithm, std::string_view>, 5> kAlgorithmNames{{
+constexpr std::array<std::pair<Algorithm, std::string_view>, 6> kAlgorithmNames{{
     {Algorithm::ob_pso, "ob-pso"},
     {Algorithm::bsb_pso, "bsb-pso"},
     {Algorithm::spso, "spso"},
     {Algorithm::hybrid, "hybrid"},
     {Algorithm::random, "random"},
+    {Algorithm::map_elites, "map-elites"},
 }};
 
 std::string allowedAlgorithms() {
@@ -48,6 +49,35 @@ constexpr std::array<std::pair<NoveltyRule, std::string_view>, 2> kRuleNames{{
     {NoveltyRule::per_generation, "per-generation"},
 }};
 
+void validateMapElites(const MapElitesParams& me, bool chosen) {
+  const std::size_t dims = me.grid.size();
+  if (chosen && dims == 0) bad("map_elites.grid", "map-elites needs at least one dimension (got none)");
+  if (me.lower.size() != dims || me.upper.size() != dims)
+    bad("map_elites.lower", "map_elites.lower and map_elites.upper need one bound per grid dimension (" +
+                                std::to_string(dims) + "; got " + std::to_string(me.lower.size()) + " and " +
+                                std::to_string(me.upper.size()) + ")");
+  for (std::size_t d = 0; d < dims; ++d) {
+    // Appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on the latter.
+    std::string at(1, '[');
+    at += std::to_string(d);
+    at += ']';
+    requirePositiveCount("map_elites.grid" + at, me.grid[d], 1);
+    if (!(std::isfinite(me.lower[d]) && std::isfinite(me.upper[d]) && me.lower[d] < me.upper[d]))
+      bad("map_elites.lower" + at, "must be finite and below map_elites.upper" + at + " (got " + num(me.lower[d]) +
+                                       " and " + num(me.upper[d]) + ")");
+  }
+  // A product over kMaxCells is refused before it could overflow.
+  std::size_t cells = 1;
+  for (std::size_t n : me.grid) {
+    if (n > kMaxCells / cells)
+      bad("map_elites.grid", "must have at most " + std::to_string(kMaxCells) + " cells in all");
+    cells *= n;
+  }
+  requireFiniteAtLeast("map_elites.iso_sigma", me.iso_sigma, 0.0, false);
+  requireFiniteAtLeast("map_elites.line_sigma", me.line_sigma, 0.0, false);
+  if (!std::isfinite(me.qd_offset)) bad("map_elites.qd_offset", "must be finite (got " + num(me.qd_offset) + ")");
+}
+
 }  // namespace
 
 NoveltyRule parseNoveltyRule(std::string_view name) {
@@ -78,6 +108,14 @@ std::string_view to_string(Algorithm algorithm) {
 
 bool usesNovelty(Algorithm algorithm) {
   return algorithm == Algorithm::bsb_pso || algorithm == Algorithm::hybrid;
+}
+
+bool usesArchiveTable(Algorithm algorithm) { return usesNovelty(algorithm) || algorithm == Algorithm::map_elites; }
+
+std::size_t gridCells(const MapElitesParams& params) {
+  std::size_t cells = 1;  // validate() keeps the product within kMaxCells
+  for (std::size_t n : params.grid) cells *= n;
+  return cells;
 }
 
 std::size_t totalGenerations(const Config& config) {
@@ -130,6 +168,8 @@ void validate(const Config& config) {
     requirePositiveCount("hybrid.novelty_generations", config.hybrid.novelty_generations, 1);
     requirePositiveCount("hybrid.objective_generations", config.hybrid.objective_generations, 1);
   }
+
+  validateMapElites(config.map_elites, config.algorithm == Algorithm::map_elites);
 }
 
 }  // namespace ubot::search

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -16,9 +17,10 @@ enum class Algorithm {
   spso,     // species-based PSO (Li 2004), fitness = objective
   hybrid,   // BSB-PSO, then OB-PSO seeded from the archive's best
   random,   // random search: every generation a new uniform sample, the baseline
+  map_elites,  // MAP-Elites (Mouret & Clune 2015): a grid of elites over the behaviour space
 };
 
-// "ob-pso", "bsb-pso", "spso", "hybrid", "random". Throws std::invalid_argument naming
+// "ob-pso", "bsb-pso", "spso", "hybrid", "random", "map-elites". Throws std::invalid_argument naming
 // the field and the allowed values for anything else.
 Algorithm parseAlgorithm(std::string_view name);
 std::string_view to_string(Algorithm algorithm);
@@ -79,6 +81,26 @@ struct HybridParams {
   std::size_t objective_generations = 50;  // OB-PSO phase, seeded from the archive
 };
 
+// The largest grid validate() accepts: a cell index per elite and a lookup
+// table of this many entries at most.
+inline constexpr std::size_t kMaxCells = 1000000;
+
+// MAP-Elites (docs/search.md, "MAP-Elites"). Its batch is pso.particles, so
+// that its budget per generation is the swarm's.
+struct MapElitesParams {
+  // Cells per behaviour dimension and the behaviour's bounds there; a
+  // behaviour outside them falls in the edge cell. Empty unless map-elites.
+  std::vector<std::size_t> grid;
+  std::vector<double> lower, upper;
+  // iso+line-DD (Vassiliades & Mouret 2018), in normalised gene space:
+  // child = x + iso_sigma·N(0, I) + line_sigma·N(0, 1)·(y − x).
+  double iso_sigma = 0.01;
+  double line_sigma = 0.2;
+  // QD-score = Σ over elites (objective − qd_offset): monotone whenever every
+  // objective is >= qd_offset (0 suits a distance).
+  double qd_offset = 0.0;
+};
+
 struct Config {
   Algorithm algorithm = Algorithm::ob_pso;
   std::uint64_t seed = 1;
@@ -91,11 +113,17 @@ struct Config {
   NoveltyParams novelty;
   SpeciesParams species;
   HybridParams hybrid;
+  MapElitesParams map_elites;
 };
 
 // Total generations the run will take (hybrid: the sum of its phases).
 std::size_t totalGenerations(const Config& config);
 bool usesNovelty(Algorithm algorithm);
+// Does the run keep a table of archive entries (run-NNN-archive.csv)? The
+// novelty archive, or MAP-Elites' log of elites.
+bool usesArchiveTable(Algorithm algorithm);
+// Cells of the grid: the product of map_elites.grid (1 when empty).
+std::size_t gridCells(const MapElitesParams& params);
 
 // Throws std::invalid_argument naming the offending field and what is allowed.
 void validate(const Config& config);

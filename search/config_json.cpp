@@ -4,6 +4,8 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -58,6 +60,25 @@ void read(const json& object, const std::string& where, const char* key, std::ui
   out = value.get<std::uint64_t>();
 }
 
+template <class T>
+void readArray(const json& object, const std::string& where, const char* key, std::vector<T>& out) {
+  if (!object.contains(key)) return;
+  const json& value = object.at(key);
+  if (!value.is_array()) bad(fieldName(where, key), "must be an array");
+  out.clear();
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const json& item = value[i];
+    const std::string field = fieldName(where, key) + "[" + std::to_string(i) + "]";
+    if constexpr (std::is_same_v<T, double>) {
+      if (!item.is_number()) bad(field, "must be a number");
+      out.push_back(item.get<double>());
+    } else {
+      if (!item.is_number_unsigned()) bad(field, "must be a non-negative integer");
+      out.push_back(static_cast<T>(item.get<std::uint64_t>()));
+    }
+  }
+}
+
 #if SIZE_MAX != UINT64_MAX
 void read(const json& object, const std::string& where, const char* key, std::size_t& out) {
   std::uint64_t wide = out;
@@ -71,7 +92,7 @@ void read(const json& object, const std::string& where, const char* key, std::si
 json configToJson(const Config& config) {
   const PsoParams& p = config.pso;
   const NoveltyParams& n = config.novelty;
-  return json{
+  json out{
       {"algorithm", std::string(to_string(config.algorithm))},
       {"seed", config.seed},
       {"run", config.run},
@@ -100,11 +121,21 @@ json configToJson(const Config& config) {
        {{"novelty_generations", config.hybrid.novelty_generations},
         {"objective_generations", config.hybrid.objective_generations}}},
   };
+  // Only MAP-Elites writes its section, so the other algorithms' files are
+  // what they were before it existed.
+  if (config.algorithm == Algorithm::map_elites) {
+    const MapElitesParams& m = config.map_elites;
+    out["map_elites"] = {{"grid", m.grid},           {"lower", m.lower},
+                         {"upper", m.upper},         {"iso_sigma", m.iso_sigma},
+                         {"line_sigma", m.line_sigma}, {"qd_offset", m.qd_offset}};
+  }
+  return out;
 }
 
 Config configFromJson(const json& j) {
   Config c;
-  checkObject(j, "", {"algorithm", "seed", "run", "stream", "generations", "pso", "novelty", "species", "hybrid"});
+  checkObject(j, "",
+              {"algorithm", "seed", "run", "stream", "generations", "pso", "novelty", "species", "hybrid", "map_elites"});
   if (j.contains("algorithm")) {
     if (!j.at("algorithm").is_string()) bad("algorithm", "must be a string");
     c.algorithm = parseAlgorithm(j.at("algorithm").get<std::string>());
@@ -154,6 +185,16 @@ Config configFromJson(const json& j) {
     checkObject(s, "hybrid", {"novelty_generations", "objective_generations"});
     read(s, "hybrid", "novelty_generations", c.hybrid.novelty_generations);
     read(s, "hybrid", "objective_generations", c.hybrid.objective_generations);
+  }
+  if (j.contains("map_elites")) {
+    const json& s = j.at("map_elites");
+    checkObject(s, "map_elites", {"grid", "lower", "upper", "iso_sigma", "line_sigma", "qd_offset"});
+    readArray(s, "map_elites", "grid", c.map_elites.grid);
+    readArray(s, "map_elites", "lower", c.map_elites.lower);
+    readArray(s, "map_elites", "upper", c.map_elites.upper);
+    read(s, "map_elites", "iso_sigma", c.map_elites.iso_sigma);
+    read(s, "map_elites", "line_sigma", c.map_elites.line_sigma);
+    read(s, "map_elites", "qd_offset", c.map_elites.qd_offset);
   }
   validate(c);
   return c;

@@ -61,7 +61,7 @@ json experimentRecord(const ExperimentPlan& plan) {
                     {"state", f.state},
                     {"generations", f.generations},
                     {"results", f.results}};
-    if (usesNovelty(plan.search.algorithm)) run["archive"] = f.archive;
+    if (usesArchiveTable(plan.search.algorithm)) run["archive"] = f.archive;
     runs.push_back(run);
   }
   json record = plan.description;
@@ -141,14 +141,17 @@ ExperimentRunner::ExperimentRunner(ExperimentPlan plan, std::string dir, const P
       // The state holds the last generation record; the earlier ones are in
       // the generations table, which may hold one more or one fewer row. The
       // archive's entries are in its table, which may hold more.
+      const bool qd = config.algorithm == Algorithm::map_elites;
       std::vector<GenerationRecord> earlier;
       if (fs::exists(slot->files.generations))
         earlier = generationsFromCsv(readWholeFile(slot->files.generations, "generations table"),
-                                     slot->files.generations);
+                                     slot->files.generations, qd);
       std::vector<Individual> archived;
-      if (usesNovelty(config.algorithm) && fs::exists(slot->files.archive))
-        archived = archiveFromCsv(readWholeFile(slot->files.archive, "archive table"), slot->files.archive,
-                                  plan_.layout);
+      if (usesArchiveTable(config.algorithm) && fs::exists(slot->files.archive)) {
+        const std::string table = readWholeFile(slot->files.archive, "archive table");
+        archived = qd ? eliteLogFromCsv(table, slot->files.archive, plan_.layout)
+                      : archiveFromCsv(table, slot->files.archive, plan_.layout);
+      }
       // A table shorter than its state needs was cut or damaged: name it.
       const auto expectRows = [&](const std::string& file, std::size_t rows, const json& needed, const char* what) {
         if (needed.is_number_unsigned() && rows < needed.get<std::size_t>())
@@ -156,8 +159,9 @@ ExperimentRunner::ExperimentRunner(ExperimentPlan plan, std::string dir, const P
               " follows " + needed.dump() + " (the table was cut short or damaged)");
       };
       expectRows(slot->files.generations, earlier.size(), state.value("history_from", json()), "generations");
-      if (usesNovelty(config.algorithm) && state.contains("archive") && state["archive"].is_object())
-        expectRows(slot->files.archive, archived.size(), state["archive"].value("entries_from", json()),
+      const char* entries = qd ? "grid" : "archive";  // the state's object that the archive table continues
+      if (usesArchiveTable(config.algorithm) && state.contains(entries) && state[entries].is_object())
+        expectRows(slot->files.archive, archived.size(), state[entries].value("entries_from", json()),
                    "archive entries");
       try {
         slot->run.emplace(SearchRun::restore(state, *slot->problem, earlier, archived));

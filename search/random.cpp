@@ -1,5 +1,7 @@
 #include "search/random.hpp"
 
+#include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +17,12 @@ Rng::Rng(std::uint64_t seed, std::uint64_t run, std::uint64_t stream) {
     std::seed_seq seq{lo(seed), hi(seed), lo(run), hi(run), lo(stream), hi(stream)};
     engine_.seed(seq);
   }
+}
+
+double Rng::normal() {
+  const double u1 = 1.0 - uniform01();  // (0, 1]: the logarithm stays finite
+  const double u2 = uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 std::string Rng::state() const {

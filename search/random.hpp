@@ -21,6 +21,9 @@ class Rng {
   double uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   // Uniform on [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
+  // Standard normal, Box–Muller from two uniform01 draws: the cosine branch
+  // only, so that the state stays the engine's alone (no cached second value).
+  double normal();
 
   // The engine's full state as the standard's textual representation;
   // restore(state()) continues the stream exactly.

@@ -7,6 +7,7 @@
 
 #include "search/sparseness.hpp"
 #include "search/species.hpp"
+#include "search/variation.hpp"
 
 namespace ubot::search {
 namespace {
@@ -18,6 +19,20 @@ void checkProblem(const Config& config, const Problem& problem) {
   if (usesNovelty(config.algorithm) && problem.behaviourDim() == 0)
     throw std::invalid_argument("Problem.behaviour_dim: " + std::string(to_string(config.algorithm)) +
                                 " needs a behaviour vector, behaviour_dim >= 1 (got 0)");
+  if (config.algorithm == Algorithm::map_elites && config.map_elites.grid.size() != problem.behaviourDim())
+    throw std::invalid_argument("map_elites.grid: one dimension per behaviour value, " +
+                                std::to_string(problem.behaviourDim()) + " (got " +
+                                std::to_string(config.map_elites.grid.size()) + ")");
+}
+
+// A batch to evaluate and nothing else: positions uniform in the box.
+Swarm uniformBatch(std::size_t n, std::span<const double> lower, std::span<const double> upper, Rng& rng) {
+  Swarm s;
+  s.size = n;
+  s.genes = lower.size();
+  s.position.resize(n * s.genes);
+  redrawPositions(s, lower, upper, rng);
+  return s;
 }
 
 bool allFinite(const std::vector<double>& values) {
@@ -40,14 +55,17 @@ std::vector<BehaviourRef> referenceSet(const std::vector<Individual>& current,
 }  // namespace
 
 SearchRun::SearchRun(const Config& config, Problem& problem) : SearchRun(Uninitialised{}, config, problem) {
-  swarm_ = makeSwarm(config_.pso.particles, problem.lower(), problem.upper(),
-                      config_.pso.velocity_fraction, rng_);
+  if (keepsSwarm())
+    swarm_ = makeSwarm(config_.pso.particles, problem.lower(), problem.upper(), config_.pso.velocity_fraction, rng_);
+  else
+    swarm_ = uniformBatch(config_.pso.particles, problem.lower(), problem.upper(), rng_);
 }
 
 SearchRun::SearchRun(Uninitialised, const Config& config, Problem& problem)
     : config_(config), problem_(&problem), rng_(config.seed, config.run, config.stream), archive_(config.novelty) {
   validate(config_);
   checkProblem(config_, problem);
+  if (config_.algorithm == Algorithm::map_elites) grid_ = EliteGrid(config_.map_elites);
 }
 
 bool SearchRun::noveltyPhase() const noexcept {
@@ -142,7 +160,7 @@ void SearchRun::tell(std::span<EvalResult> results) {
     record.threshold = archive_.threshold();
   } else {
     for (std::size_t i = 0; i < n; ++i) fitness[i] = current[i].objective;  // −inf if failed
-    updatePbests(current, fitness);
+    if (keepsSwarm()) updatePbests(current, fitness);
     if (problem_->behaviourDim() > 0) {
       // Reported for comparison only: diversity within this population.
       SparsenessCalculator sparseness(referenceSet(current, {}), config_.novelty.k);
@@ -156,6 +174,13 @@ void SearchRun::tell(std::span<EvalResult> results) {
   for (const Individual& ind : current)
     if (!ind.failed && (best_.empty() || ind.objective > best_.objective)) best_ = ind;
 
+  if (config_.algorithm == Algorithm::map_elites) {
+    for (const Individual& ind : current) grid_.offer(ind);  // in index order: ties keep the earlier
+    record.filled = grid_.filled();
+    record.coverage = grid_.coverage();
+    record.qd_score = grid_.qdScore(config_.map_elites.qd_offset);
+  }
+
   std::vector<std::size_t> guide(n, 0);
   if (config_.algorithm == Algorithm::spso) {
     const Species species =
@@ -163,13 +188,13 @@ void SearchRun::tell(std::span<EvalResult> results) {
     guide = species.seed_of;
     species_seeds_ = species.seeds;
     record.species = species.seeds.size();
-  } else {
+  } else if (keepsSwarm()) {  // MAP-Elites has no guide: it breeds from its grid
     guide.assign(n, bestPbest(swarm_));
   }
 
   record.evaluations = next_id_ - 1;
   record.best_objective = best_.empty() ? kNegInf : best_.objective;
-  record.archive_size = archive_.entries().size();
+  record.archive_size = keepsSwarm() ? archive_.entries().size() : grid_.log().size();
   history_.push_back(record);
   ++generation_;
 
@@ -177,6 +202,8 @@ void SearchRun::tell(std::span<EvalResult> results) {
     startObjectivePhase();
   else if (!done() && config_.algorithm == Algorithm::random)
     redrawPositions(swarm_, problem_->lower(), problem_->upper(), rng_);
+  else if (!done() && config_.algorithm == Algorithm::map_elites)
+    breedNextBatch();
   else if (!done())
     moveSwarm(swarm_, problem_->lower(), problem_->upper(), config_.pso, guide, rng_, problem_->periodicFlags());
 }
@@ -196,6 +223,15 @@ void SearchRun::startObjectivePhase() {
   randomiseVelocities(swarm_, lower, upper, velocityLimits(lower, upper, config_.pso.velocity_fraction), rng_);
   swarm_.pbest.assign(swarm_.size, Individual{});
   swarm_.pbest_fitness.assign(swarm_.size, kNegInf);
+}
+
+void SearchRun::breedNextBatch() {
+  // Until an evaluation succeeds the grid is empty: sample the box again.
+  if (grid_.filled() == 0)
+    redrawPositions(swarm_, problem_->lower(), problem_->upper(), rng_);
+  else
+    makeOffspring(grid_, swarm_.size, problem_->lower(), problem_->upper(), problem_->periodicFlags(),
+                  config_.map_elites, rng_, swarm_.position);
 }
 
 void SearchRun::runToEnd() {

@@ -33,12 +33,23 @@ namespace {
 
 constexpr const char* kGenerationsHeader =
     "generation,evaluations,best_objective,archive_size,mean_sparseness,threshold,species,failed";
+constexpr const char* kQualityDiversityColumns = ",filled,coverage,qd_score";
 
-std::string generationRow(const GenerationRecord& r) {
-  return std::to_string(r.generation) + ',' + std::to_string(r.evaluations) + ',' + exactNumber(r.best_objective) +
-         ',' + std::to_string(r.archive_size) + ',' + exactNumber(r.mean_sparseness) + ',' +
-         exactNumber(r.threshold) + ',' + std::to_string(r.species) + ',' + std::to_string(r.failed) + '\n';
+std::string generationsHeader(bool quality_diversity) {
+  return std::string(kGenerationsHeader) + (quality_diversity ? kQualityDiversityColumns : "");
 }
+
+std::string generationRow(const GenerationRecord& r, bool quality_diversity) {
+  std::string row = std::to_string(r.generation) + ',' + std::to_string(r.evaluations) + ',' +
+                    exactNumber(r.best_objective) + ',' + std::to_string(r.archive_size) + ',' +
+                    exactNumber(r.mean_sparseness) + ',' + exactNumber(r.threshold) + ',' +
+                    std::to_string(r.species) + ',' + std::to_string(r.failed);
+  if (quality_diversity)
+    row += ',' + std::to_string(r.filled) + ',' + exactNumber(r.coverage) + ',' + exactNumber(r.qd_score);
+  return row + '\n';
+}
+
+bool qualityDiversity(const SearchRun& run) { return run.config().algorithm == Algorithm::map_elites; }
 
 template <class T>
 T parseField(std::string_view text, const std::string& path, std::size_t line) {
@@ -95,18 +106,31 @@ std::string archiveRow(const Individual& ind) {
   return row + '\n';
 }
 
+std::string eliteRow(std::size_t cell, const Individual& ind) { return std::to_string(cell) + ',' + archiveRow(ind); }
+
+// The rows of the log of elites from entry `from` on.
+std::string eliteRows(const EliteGrid& grid, std::size_t from) {
+  std::string rows;
+  for (std::size_t i = from; i < grid.log().size(); ++i) rows += eliteRow(grid.logCell(i), grid.log()[i]);
+  return rows;
+}
+
 }  // namespace
 
-std::string generationsCsv(const std::vector<GenerationRecord>& history) {
-  std::string csv = std::string(kGenerationsHeader) + '\n';
-  for (const GenerationRecord& r : history) csv += generationRow(r);
+std::string generationsCsv(const std::vector<GenerationRecord>& history, bool quality_diversity) {
+  std::string csv = generationsHeader(quality_diversity) + '\n';
+  for (const GenerationRecord& r : history) csv += generationRow(r, quality_diversity);
   return csv;
 }
 
-std::vector<GenerationRecord> generationsFromCsv(const std::string& csv, const std::string& path) {
+std::vector<GenerationRecord> generationsFromCsv(const std::string& csv, const std::string& path,
+                                                 bool quality_diversity) {
   std::vector<GenerationRecord> records;
-  forEachRow(csv, path, kGenerationsHeader, "generations table", [&](const auto& f, std::size_t line) {
-    if (f.size() != 8) throw InputError(path + ":" + std::to_string(line) + ": expected 8 fields");
+  const std::size_t fields = quality_diversity ? 11 : 8;
+  forEachRow(csv, path, generationsHeader(quality_diversity), "generations table", [&](const auto& f,
+                                                                                        std::size_t line) {
+    if (f.size() != fields)
+      throw InputError(path + ":" + std::to_string(line) + ": expected " + std::to_string(fields) + " fields");
     GenerationRecord r;
     r.generation = parseField<std::size_t>(f[0], path, line);
     r.evaluations = parseField<std::uint64_t>(f[1], path, line);
@@ -116,6 +140,11 @@ std::vector<GenerationRecord> generationsFromCsv(const std::string& csv, const s
     r.threshold = parseNumberOr(f[5], std::numeric_limits<double>::quiet_NaN(), path, line);
     r.species = parseField<std::size_t>(f[6], path, line);
     r.failed = parseField<std::size_t>(f[7], path, line);
+    if (quality_diversity) {
+      r.filled = parseField<std::size_t>(f[8], path, line);
+      r.coverage = parseField<double>(f[9], path, line);
+      r.qd_score = parseField<double>(f[10], path, line);
+    }
     records.push_back(r);
   });
   return records;
@@ -127,20 +156,27 @@ std::string archiveCsv(std::span<const Individual> entries, const TableLayout& l
   return csv;
 }
 
-std::vector<Individual> archiveFromCsv(const std::string& csv, const std::string& path, const TableLayout& layout) {
+namespace {
+
+// The archive table's rows; with `cells`, each after a leading cell column.
+std::vector<Individual> entriesFromCsv(const std::string& csv, const std::string& path, const TableLayout& layout,
+                                       bool cells) {
   const std::size_t genes = layout.gene_names.size(), dim = layout.behaviour_dim;
-  const std::size_t fields = 2 + genes + dim + layout.descriptor_names.size();
+  const std::size_t first = cells ? 1 : 0;
+  const std::size_t fields = first + 2 + genes + dim + layout.descriptor_names.size();
   std::vector<Individual> entries;
-  forEachRow(csv, path, archiveHeader(layout), "archive table", [&](const auto& f, std::size_t line) {
+  const std::string header = (cells ? "cell," : "") + archiveHeader(layout);
+  forEachRow(csv, path, header, "archive table", [&](const auto& f, std::size_t line) {
     if (f.size() != fields)
       throw InputError(path + ":" + std::to_string(line) + ": expected " + std::to_string(fields) + " fields");
+    if (cells) (void)parseField<std::size_t>(f[0], path, line);
     Individual ind;
-    ind.id = parseField<std::uint64_t>(f[0], path, line);
-    ind.objective = parseField<double>(f[1], path, line);
+    ind.id = parseField<std::uint64_t>(f[first], path, line);
+    ind.objective = parseField<double>(f[first + 1], path, line);
     ind.failed = false;
     std::vector<double>* parts[] = {&ind.genes, &ind.behaviour, &ind.descriptors};
     const std::size_t sizes[] = {genes, dim, layout.descriptor_names.size()};
-    std::size_t c = 2;
+    std::size_t c = first + 2;
     for (int p = 0; p < 3; ++p)
       for (std::size_t k = 0; k < sizes[p]; ++k) parts[p]->push_back(parseField<double>(f[c++], path, line));
     entries.push_back(std::move(ind));
@@ -148,12 +184,28 @@ std::vector<Individual> archiveFromCsv(const std::string& csv, const std::string
   return entries;
 }
 
+}  // namespace
+
+std::vector<Individual> archiveFromCsv(const std::string& csv, const std::string& path, const TableLayout& layout) {
+  return entriesFromCsv(csv, path, layout, false);
+}
+
+std::string eliteLogCsv(const EliteGrid& grid, const TableLayout& layout) {
+  return "cell," + archiveHeader(layout) + '\n' + eliteRows(grid, 0);
+}
+
+std::vector<Individual> eliteLogFromCsv(const std::string& csv, const std::string& path, const TableLayout& layout) {
+  return entriesFromCsv(csv, path, layout, true);
+}
+
 std::vector<Individual> resultList(const SearchRun& run) {
   std::vector<Individual> list;
   const Algorithm a = run.config().algorithm;
   if (a == Algorithm::bsb_pso || a == Algorithm::hybrid)
     list = run.archive().entries();
-  if (a != Algorithm::bsb_pso)
+  if (a == Algorithm::map_elites)
+    list = run.grid().byObjective();
+  else if (a != Algorithm::bsb_pso)
     list.insert(list.end(), run.swarm().pbest.begin(), run.swarm().pbest.end());
   list.push_back(run.best());  // the archive may have passed it over
   std::set<std::uint64_t> seen;
@@ -185,8 +237,9 @@ std::string resultsCsv(const std::vector<Individual>& results, const TableLayout
 }
 
 void writeTables(const RunFiles& files, const SearchRun& run, const TableLayout& layout) {
-  writeFileIfChanged(files.generations, generationsCsv(run.history()));
+  writeFileIfChanged(files.generations, generationsCsv(run.history(), qualityDiversity(run)));
   if (usesNovelty(run.config().algorithm)) writeFileIfChanged(files.archive, archiveCsv(run.archive().entries(), layout));
+  if (qualityDiversity(run)) writeFileIfChanged(files.archive, eliteLogCsv(run.grid(), layout));
   if (run.done())
     writeFileIfChanged(files.results, resultsCsv(resultList(run), layout, run.config().pso.particles));
 }
@@ -194,6 +247,7 @@ void writeTables(const RunFiles& files, const SearchRun& run, const TableLayout&
 void saveRun(const RunFiles& files, const SearchRun& run, const TableLayout& layout) {
   const std::vector<GenerationRecord>& history = run.history();
   const bool first = history.size() == 1;
+  const bool qd = qualityDiversity(run);
   if (usesNovelty(run.config().algorithm)) {
     const std::vector<Individual>& entries = run.archive().entries();
     if (first) {
@@ -204,15 +258,22 @@ void saveRun(const RunFiles& files, const SearchRun& run, const TableLayout& lay
         rows += archiveRow(entries[i]);
       if (!rows.empty()) appendToFile(files.archive, rows);
     }
+  } else if (qd) {
+    if (first) {
+      writeFileAtomically(files.archive, eliteLogCsv(run.grid(), layout));
+    } else {
+      const std::string rows = eliteRows(run.grid(), history[history.size() - 2].archive_size);
+      if (!rows.empty()) appendToFile(files.archive, rows);
+    }
   }
   writeFileAtomically(files.state, run.save(SearchRun::StateScope::tail).dump() + "\n");
   // Before the last row: a generations table that is complete implies a result list.
   if (run.done())
     writeFileAtomically(files.results, resultsCsv(resultList(run), layout, run.config().pso.particles));
   if (first)
-    writeFileAtomically(files.generations, generationsCsv(history));
+    writeFileAtomically(files.generations, generationsCsv(history, qd));
   else
-    appendToFile(files.generations, generationRow(history.back()));
+    appendToFile(files.generations, generationRow(history.back(), qd));
 }
 
 }  // namespace ubot::search

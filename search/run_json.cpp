@@ -120,8 +120,8 @@ Individual individualFromJson(const json& j, const std::string& where, std::size
   return ind;
 }
 
-json recordToJson(const GenerationRecord& r) {
-  return json{{"generation", r.generation},
+json recordToJson(const GenerationRecord& r, bool quality_diversity) {
+  json out{{"generation", r.generation},
               {"evaluations", r.evaluations},
               {"best_objective", exactJson(r.best_objective)},
               {"archive_size", r.archive_size},
@@ -129,9 +129,15 @@ json recordToJson(const GenerationRecord& r) {
               {"threshold", exactJson(r.threshold)},
               {"species", r.species},
               {"failed", r.failed}};
+  if (quality_diversity) {
+    out["filled"] = r.filled;
+    out["coverage"] = exactJson(r.coverage);
+    out["qd_score"] = exactJson(r.qd_score);
+  }
+  return out;
 }
 
-GenerationRecord recordFromJson(const json& j, const std::string& where) {
+GenerationRecord recordFromJson(const json& j, const std::string& where, bool quality_diversity) {
   GenerationRecord r;
   r.generation = valueAt<std::size_t>(j, "generation", where);
   r.evaluations = valueAt<std::uint64_t>(j, "evaluations", where);
@@ -141,6 +147,11 @@ GenerationRecord recordFromJson(const json& j, const std::string& where) {
   r.threshold = doubleAt(j, "threshold", where);
   r.species = valueAt<std::size_t>(j, "species", where);
   r.failed = valueAt<std::size_t>(j, "failed", where);
+  if (quality_diversity) {
+    r.filled = valueAt<std::size_t>(j, "filled", where);
+    r.coverage = doubleAt(j, "coverage", where);
+    r.qd_score = doubleAt(j, "qd_score", where);
+  }
   return r;
 }
 
@@ -159,9 +170,10 @@ json SearchRun::save(StateScope scope) const {
     archive.push_back(individualToJson(archive_.entries()[i]));
   const std::size_t history_from = scope == StateScope::tail && !history_.empty() ? history_.size() - 1 : 0;
   json history = json::array();
-  for (std::size_t i = history_from; i < history_.size(); ++i) history.push_back(recordToJson(history_[i]));
+  const bool qd = config_.algorithm == Algorithm::map_elites;
+  for (std::size_t i = history_from; i < history_.size(); ++i) history.push_back(recordToJson(history_[i], qd));
 
-  return json{
+  json state{
       {"format", kFormat},
       {"version", kVersion},
       {"config", configToJson(config_)},
@@ -193,6 +205,15 @@ json SearchRun::save(StateScope scope) const {
       {"history_from", history_from},
       {"history", history},
   };
+  if (qd) {
+    // The log of elites, as the archive's entries: a tail state leaves out
+    // the earlier ones, which the caller keeps in its table.
+    const std::size_t log_from = scope == StateScope::tail ? grid_.log().size() : 0;
+    json log = json::array();
+    for (std::size_t i = log_from; i < grid_.log().size(); ++i) log.push_back(individualToJson(grid_.log()[i]));
+    state["grid"] = {{"entries_from", log_from}, {"entries", log}};
+  }
+  return state;
 }
 
 SearchRun SearchRun::restore(const json& state, Problem& problem, std::span<const GenerationRecord> earlier,
@@ -222,34 +243,51 @@ SearchRun SearchRun::restore(const json& state, Problem& problem, std::span<cons
   run.rng_.restore(valueAt<std::string>(state, "rng", ""));
 
   const std::size_t n = run.config_.pso.particles;
+  const std::size_t kept = run.keepsSwarm() ? n : 0;  // MAP-Elites: positions only
   const json& swarm = at(state, "swarm", "");
   run.swarm_.size = n;
   run.swarm_.genes = genes;
   run.swarm_.position = doublesAt(swarm, "position", "swarm.", n * genes);
-  run.swarm_.velocity = doublesAt(swarm, "velocity", "swarm.", n * genes);
-  run.swarm_.pbest_fitness = doublesAt(swarm, "pbest_fitness", "swarm.", n, kNegInf);
+  run.swarm_.velocity = doublesAt(swarm, "velocity", "swarm.", kept * genes);
+  run.swarm_.pbest_fitness = doublesAt(swarm, "pbest_fitness", "swarm.", kept, kNegInf);
   const json& pbests = at(swarm, "pbest", "swarm.");
-  if (!pbests.is_array() || pbests.size() != n)
-    throw std::invalid_argument("run state: 'swarm.pbest' must hold " + std::to_string(n) + " entries");
+  if (!pbests.is_array() || pbests.size() != kept)
+    throw std::invalid_argument("run state: 'swarm.pbest' must hold " + std::to_string(kept) + " entries");
   run.swarm_.pbest.clear();
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < kept; ++i)
     run.swarm_.pbest.push_back(individualFromJson(pbests[i], indexed("swarm.pbest", i), genes, dim, descriptors));
 
+  // The entries of `table` ("archive" or "grid"): the earlier ones given, then the state's own.
+  const auto entriesOf = [&](const char* table) {
+    const std::string where = std::string(table) + ".";
+    const json& object = at(state, table, "");
+    const json& entries = at(object, "entries", where);
+    if (!entries.is_array()) throw std::invalid_argument("run state: '" + where + "entries' must be an array");
+    const std::size_t entries_from = valueAt<std::size_t>(object, "entries_from", where);
+    if (earlier_entries.size() < entries_from)
+      throw std::invalid_argument("run state: its " + std::string(table) + " starts at entry " +
+                                  std::to_string(entries_from) + " but only " +
+                                  std::to_string(earlier_entries.size()) + " earlier entries were given");
+    std::vector<Individual> out(earlier_entries.begin(),
+                                earlier_entries.begin() + static_cast<std::ptrdiff_t>(entries_from));
+    for (const Individual& ind : out)
+      if (ind.failed || ind.genes.size() != genes || ind.behaviour.size() != dim ||
+          ind.descriptors.size() != descriptors)
+        throw std::invalid_argument("run state: an earlier " + std::string(table) +
+                                    " entry has another shape than the problem's");
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      out.push_back(individualFromJson(entries[i], indexed((where + "entries").c_str(), i), genes, dim, descriptors));
+    return out;
+  };
   const json& archive = at(state, "archive", "");
-  const json& entries = at(archive, "entries", "archive.");
-  if (!entries.is_array()) throw std::invalid_argument("run state: 'archive.entries' must be an array");
-  const std::size_t entries_from = valueAt<std::size_t>(archive, "entries_from", "archive.");
-  if (earlier_entries.size() < entries_from)
-    throw std::invalid_argument("run state: its archive starts at entry " + std::to_string(entries_from) +
-                                " but only " + std::to_string(earlier_entries.size()) +
-                                " earlier entries were given");
-  std::vector<Individual> archived(earlier_entries.begin(),
-                                   earlier_entries.begin() + static_cast<std::ptrdiff_t>(entries_from));
-  for (const Individual& ind : archived)
-    if (ind.failed || ind.genes.size() != genes || ind.behaviour.size() != dim || ind.descriptors.size() != descriptors)
-      throw std::invalid_argument("run state: an earlier archive entry has another shape than the problem's");
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    archived.push_back(individualFromJson(entries[i], indexed("archive.entries", i), genes, dim, descriptors));
+  std::vector<Individual> archived = run.keepsSwarm() ? entriesOf("archive") : std::vector<Individual>{};
+  if (!run.keepsSwarm()) {
+    try {
+      run.grid_.restore(entriesOf("grid"));
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(std::string("run state: ") + err.what());
+    }
+  }
   ArchiveCounters counters;
   counters.threshold = doubleAt(archive, "threshold", "archive.");
   counters.floor = doubleAt(archive, "floor", "archive.");
@@ -271,7 +309,7 @@ SearchRun SearchRun::restore(const json& state, Problem& problem, std::span<cons
   const json& history = at(state, "history", "");
   if (!history.is_array()) throw std::invalid_argument("run state: 'history' must be an array");
   for (std::size_t i = 0; i < history.size(); ++i)
-    run.history_.push_back(recordFromJson(history[i], indexed("history", i)));
+    run.history_.push_back(recordFromJson(history[i], indexed("history", i), !run.keepsSwarm()));
   if (run.history_.size() != run.generation_)
     throw std::invalid_argument("run state: " + std::to_string(run.history_.size()) + " generation records for " +
                                 std::to_string(run.generation_) + " generations");

@@ -60,6 +60,7 @@ ExperimentPlan plan(Algorithm algorithm, std::size_t runs) {
   p.search.seed = 7;
   p.search.generations = 12;
   p.search.pso.particles = 8;
+  if (algorithm == Algorithm::map_elites) p.search.map_elites = {{4, 4, 4}, {-5, -5, -5}, {5, 5, 5}};
   p.runs = runs;
   p.layout = {{"x", "y", "z"}, 3, {}};
   p.description = {{"options", {{"problem", "sphere"}}}, {"behaviour", {{"name", "genes"}}}};
@@ -170,6 +171,19 @@ TEST(Experiment, APoolOfExperimentsGivesTheBytesOfEachAlone) {
   EXPECT_EQ(filesOf(pool_b), filesOf(alone_b));
 }
 
+// Batches of several runs evaluated as one (advanceRuns) and runs spread over
+// threads give the bytes of one run at a time.
+TEST(Experiment, MapElitesGivesTheSameBytesAloneAndPooled) {
+  const ExperimentPlan p = plan(Algorithm::map_elites, 4);
+  const std::string alone = freshDir("me-alone"), pooled = freshDir("me-pooled");
+  started(p, alone).evolve(1);
+  started(p, pooled).evolve(2, {}, 3);
+  const auto files = filesOf(alone);
+  EXPECT_EQ(filesOf(pooled), files);
+  ASSERT_TRUE(files.count("run-003-archive.csv"));
+  EXPECT_EQ(files.at("run-003-archive.csv").substr(0, 5), "cell,");
+}
+
 TEST(Experiment, RanksSharingAnExperimentWriteTheBytesOfOneProcess) {
   const ExperimentPlan p = plan(Algorithm::bsb_pso, 5);
   const std::string alone = freshDir("one-process"), shared = freshDir("three-ranks");
@@ -220,7 +234,8 @@ TEST(Experiment, ARunShareSpreadsAGridsRunsRoundRobin) {
 
 TEST(Experiment, StoppedAndResumedGivesTheBytesOfAnUninterruptedOne) {
   for (const Algorithm a :
-       {Algorithm::ob_pso, Algorithm::bsb_pso, Algorithm::spso, Algorithm::hybrid, Algorithm::random}) {
+       {Algorithm::ob_pso, Algorithm::bsb_pso, Algorithm::spso, Algorithm::hybrid, Algorithm::random,
+        Algorithm::map_elites}) {
     const ExperimentPlan p = plan(a, 3);
     const std::string whole = freshDir("whole"), cut = freshDir("cut");
     started(p, whole).evolve(1);

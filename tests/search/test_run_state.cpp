@@ -34,6 +34,11 @@ Config configFor(Algorithm algorithm) {
   c.generations = 30;
   c.hybrid.novelty_generations = 12;  // the switch falls between save and the end
   c.hybrid.objective_generations = 18;
+  if (algorithm == Algorithm::map_elites) {
+    c.map_elites.grid = {3, 4, 5};
+    c.map_elites.lower = {-5.12, -5.12, -5.12};
+    c.map_elites.upper = {5.12, 5.12, 5.12};
+  }
   return c;
 }
 
@@ -60,7 +65,7 @@ TEST_P(SaveRestore, ContinuingARestoredRunIsBitIdentical) {
 
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, SaveRestore,
                          ::testing::Values(Algorithm::ob_pso, Algorithm::bsb_pso, Algorithm::spso,
-                                           Algorithm::hybrid),
+                                           Algorithm::hybrid, Algorithm::map_elites),
                          [](const auto& info) {
                            std::string name(to_string(info.param));
                            for (char& ch : name)
