@@ -21,6 +21,8 @@ py::dict runDict(const ubot::search::RunSummary& r) {
   d["run"] = r.run;
   d["complete"] = r.complete;
   d["best_so_far"] = vectorArray(r.best_so_far);
+  d["coverage"] = vectorArray(r.coverage);  // map-elites; empty for the others
+  d["qd_score"] = vectorArray(r.qd_score);
   d["top_genes"] = matrixArray(r.top_genes);
   d["top_behaviours"] = matrixArray(r.top_behaviours);
   d["top_descriptors"] = matrixArray(r.top_descriptors);
@@ -68,7 +70,8 @@ constexpr const char* kReadDoc = R"(Reads an experiment directory written by ubo
 Returns a dict: dir; record (experiment.json as a dict); algorithm; behaviour_dim;
 descriptor_names; generations (per run); runs, a list of dicts, one per run:
 run, complete (bool), best_so_far (generations,) the best distance so far per
-generation, and of its `top` best results (complete runs only, best first):
+generation, coverage and qd_score (generations,) for map-elites (empty for the
+others), and of its `top` best results (complete runs only, best first):
 top_genes (k, genes), top_behaviours (k, behaviour_dim), top_descriptors
 (k, descriptors), top_objectives (k,). ValueError names a missing or bad file.)";
 
@@ -84,7 +87,9 @@ void bindExperiments(py::module_& m) {
       "  controller: the robot's; k, radius, novelty_generations: the algorithm's; seconds: the module file's;\n"
       "  module_file: the default one; threads: every core; pool_runs and concurrent_runs: as ubot evolve's;\n"
       "  precision: \"double\" (or \"float\": the engine's float lanes); engine: \"ubot\" (or a reference\n"
-      "  engine, \"mujoco\" or \"bullet\": the same experiment with another oracle).\n"
+      "  engine, \"mujoco\" or \"bullet\": the same experiment with another oracle);\n"
+      "  algorithm=\"map-elites\": grid (\"20x20\", default 20 per behaviour dimension), grid_bounds\n"
+      "  (\"-1:1,-1:1\", required), iso_sigma (0.01), line_sigma (0.2), as ubot evolve's --grid ... options.\n"
       "The GIL is released; Ctrl-C stops after the generations in progress, everything saved, and raises\n"
       "KeyboardInterrupt. Returns read_experiment(dir, top).";
   m.def(
@@ -97,7 +102,8 @@ void bindExperiments(py::module_& m) {
          std::optional<double> radius, std::optional<long> novelty_generations, std::optional<double> seconds,
          std::optional<std::filesystem::path> module_file, std::optional<int> threads,
          std::optional<int> concurrent_runs, std::optional<int> pool_runs, std::optional<std::string> precision,
-         std::optional<std::string> engine, std::size_t top) {
+         std::optional<std::string> engine, std::optional<std::string> grid, std::optional<std::string> grid_bounds,
+         std::optional<double> iso_sigma, std::optional<double> line_sigma, std::size_t top) {
         ubot::EvolveOptions o;
         const auto str = [](const std::optional<std::filesystem::path>& p) {
           return p ? std::optional<std::string>(p->string()) : std::nullopt;
@@ -122,6 +128,10 @@ void bindExperiments(py::module_& m) {
         give(o, pool_runs, o.pool_runs, "pool-runs");
         give(o, precision, o.precision, "precision");
         give(o, engine, o.engine, "engine");
+        give(o, grid, o.grid, "grid");
+        give(o, grid_bounds, o.grid_bounds, "grid-bounds");
+        give(o, iso_sigma, o.iso_sigma, "iso-sigma");
+        give(o, line_sigma, o.line_sigma, "line-sigma");
         std::string dir;
         runInterruptibly([&](const std::atomic<bool>& stop) {
           ubot::Evolution evolution(o);
@@ -139,7 +149,8 @@ void bindExperiments(py::module_& m) {
       py::arg("novelty_generations") = py::none(), py::arg("seconds") = py::none(),
       py::arg("module_file") = py::none(), py::arg("threads") = py::none(), py::arg("concurrent_runs") = py::none(),
       py::arg("pool_runs") = py::none(), py::arg("precision") = py::none(), py::arg("engine") = py::none(),
-      py::arg("top") = 20,
+      py::arg("grid") = py::none(), py::arg("grid_bounds") = py::none(), py::arg("iso_sigma") = py::none(),
+      py::arg("line_sigma") = py::none(), py::arg("top") = 20,
       evolve_doc.c_str());
 }
 

@@ -40,6 +40,10 @@ ExperimentFigures figuresOf(ExperimentSummary s, double threshold, const Diversi
     f.best.push_back(r.best_so_far.back());
     f.reach.push_back(stats::generationsToReach(r.best_so_far, threshold));
     f.diversity.push_back(stats::meanPairwiseDistance(pointsIn(s, r, space)));
+    if (!r.coverage.empty()) {
+      f.coverage.push_back(r.coverage.back());
+      f.qd_score.push_back(r.qd_score.back());
+    }
   }
   const std::size_t n = f.best.size();
   f.best_mean = n > 0 ? stats::mean(f.best) : kNaN;
@@ -47,6 +51,11 @@ ExperimentFigures figuresOf(ExperimentSummary s, double threshold, const Diversi
   f.best_median = n > 0 ? stats::median(f.best) : kNaN;
   if (n > 0) f.reach_summary = stats::summariseReach(f.reach, s.generations);
   f.diversity_mean = n > 0 ? stats::mean(f.diversity) : kNaN;
+  const std::size_t qd = f.coverage.size();
+  f.coverage_mean = qd > 0 ? stats::mean(f.coverage) : kNaN;
+  f.coverage_sd = qd > 1 ? stats::sd(f.coverage) : kNaN;
+  f.qd_score_mean = qd > 0 ? stats::mean(f.qd_score) : kNaN;
+  f.qd_score_sd = qd > 1 ? stats::sd(f.qd_score) : kNaN;
   f.summary = std::move(s);
   return f;
 }
@@ -108,11 +117,20 @@ std::string comparisonCsv(const ExperimentComparison& c) {
     csv.add(name, "", "", "generations_to_threshold_mean", n > 0 ? reach.mean_counting_budget : kNaN);
     csv.add(name, "", "", "generations_to_threshold_mean_of_reached", reach.mean_of_reached);
     csv.add(name, "", "", "diversity_mean", f.diversity_mean);
+    const bool qd = !f.coverage.empty();
+    if (qd) {
+      csv.add(name, "", "", "coverage_mean", f.coverage_mean);
+      csv.add(name, "", "", "qd_score_mean", f.qd_score_mean);
+    }
     for (std::size_t i = 0; i < n; ++i) {
       const std::string run = std::to_string(f.run_index[i]);
       csv.add(name, "", run, "best", f.best[i]);
       csv.add(name, "", run, "generations_to_threshold", f.reach[i] ? static_cast<double>(*f.reach[i]) : kNaN);
       csv.add(name, "", run, "diversity", f.diversity[i]);
+      if (qd) {
+        csv.add(name, "", run, "coverage", f.coverage[i]);
+        csv.add(name, "", run, "qd_score", f.qd_score[i]);
+      }
     }
   }
   for (const PairComparison& p : c.pairs) {

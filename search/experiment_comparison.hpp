@@ -20,8 +20,12 @@ struct ExperimentFigures {
   std::vector<double> best;
   std::vector<std::optional<std::size_t>> reach;
   std::vector<double> diversity;
-  // Over the complete runs; NaN where undefined (sd of one run, none complete).
+  // MAP-Elites: the last generation's coverage and QD-score; empty for the others.
+  std::vector<double> coverage, qd_score;
+  // Over the complete runs; NaN where undefined (sd of one run, none complete,
+  // no quality-diversity columns).
   double best_mean = 0, best_sd = 0, best_median = 0, diversity_mean = 0;
+  double coverage_mean = 0, coverage_sd = 0, qd_score_mean = 0, qd_score_sd = 0;
   stats::ReachSummary reach_summary;  // all zero when no run is complete
 };
 
@@ -57,7 +61,8 @@ struct ExperimentComparison {
 ExperimentComparison compareExperiments(const std::vector<std::string>& dirs, double threshold, int top,
                                         const DiversitySpace& space);
 
-// experiment,other,run,statistic,value — one row per figure, exact numbers.
+// experiment,other,run,statistic,value — one row per figure, exact numbers
+// (coverage and qd_score only for experiments that have them).
 std::string comparisonCsv(const ExperimentComparison& c);
 
 }  // namespace ubot::search

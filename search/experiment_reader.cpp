@@ -59,9 +59,14 @@ double number(const std::string& cell, const std::string& path, std::size_t line
   return x;
 }
 
-std::size_t column(const Csv& csv, const std::string& name, const std::string& path) {
+std::optional<std::size_t> findColumn(const Csv& csv, const std::string& name) {
   for (std::size_t c = 0; c < csv.header.size(); ++c)
     if (csv.header[c] == name) return c;
+  return std::nullopt;
+}
+
+std::size_t column(const Csv& csv, const std::string& name, const std::string& path) {
+  if (const std::optional<std::size_t> c = findColumn(csv, name)) return *c;
   bad(path + ": no column '" + name + "'");
 }
 
@@ -104,6 +109,12 @@ ExperimentSummary readExperiment(const std::string& dir, std::size_t top) {
       run.best_so_far.push_back(gens.rows[i][best].empty()  // every evaluation so far failed
                                     ? -std::numeric_limits<double>::infinity()
                                     : number(gens.rows[i][best], f.generations, i + 2));
+    // MAP-Elites' quality-diversity columns, where the table has them.
+    const std::optional<std::size_t> coverage = findColumn(gens, "coverage"), qd = findColumn(gens, "qd_score");
+    for (std::size_t i = 0; coverage && qd && i < gens.rows.size(); ++i) {
+      run.coverage.push_back(number(gens.rows[i][*coverage], f.generations, i + 2));
+      run.qd_score.push_back(number(gens.rows[i][*qd], f.generations, i + 2));
+    }
     run.complete = run.best_so_far.size() == s.generations;
     if (!run.complete) {  // still running or stopped: not counted, so its results are not needed
       s.runs.push_back(std::move(run));

@@ -12,6 +12,8 @@ struct RunSummary {
   std::size_t run = 0;
   bool complete = false;             // every generation of the budget is in its table
   std::vector<double> best_so_far;   // per generation
+  // MAP-Elites (its table's columns; empty for the others): per generation.
+  std::vector<double> coverage, qd_score;
   // Of the best results (best first), up to the `top` asked for; complete runs only.
   std::vector<std::vector<double>> top_genes, top_behaviours, top_descriptors;
   std::vector<double> top_objectives;

@@ -27,6 +27,11 @@ TEST(OptionRangesCli, SentinelValuesGivenAreRefusedNotDefaulted) {
       {"evolve --robot worm-4 --algorithm ob-pso --seconds -1 --out " + out, "--seconds"},
       {"evolve --robot worm-4 --algorithm hybrid --novelty-generations -1 --out " + out, "--novelty-generations -1"},
       {"evolve --robot worm-4 --algorithm ob-pso --k -1 --out " + out, "--k"},
+      {"evolve --robot worm-4 --algorithm map-elites --behaviour 3 --grid-bounds -1:1,-1:1 --iso-sigma -1 --out " + out,
+       "--iso-sigma -1"},
+      {"evolve --robot worm-4 --algorithm map-elites --behaviour 3 --grid-bounds -1:1,-1:1 --line-sigma nan --out " +
+           out,
+       "--line-sigma nan"},
   };
   for (const auto& [args, option] : cases) {
     const cli::Result r = cli::run(args);

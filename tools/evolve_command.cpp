@@ -22,23 +22,27 @@ namespace search = ubot::search;
 
 void addEvolveCommand(CLI::App& app, EvolveArguments& a) {
   ubot::EvolveOptions& o = a.options;
-  CLI::App* c = app.add_subcommand("evolve", "Evolve gaits: replicate runs of a PSO algorithm on a robot, resumable");
+  CLI::App* c = app.add_subcommand(
+      "evolve", "Evolve gaits: replicate runs of a PSO algorithm or MAP-Elites on a robot, resumable");
   a.command = c;
   c->footer(
       "Writes in DIR: experiment.json, and per run run-NNN-generations.csv (per generation: best distance so far,\n"
-      "archive, sparseness), run-NNN-archive.csv (bsb-pso, hybrid: the novelty archive), run-NNN-state.json (the\n"
+      "archive, sparseness; map-elites: filled cells, coverage, QD-score), run-NNN-archive.csv (bsb-pso, hybrid:\n"
+      "the novelty archive; map-elites: every elite that entered the grid, with its cell), run-NNN-state.json (the\n"
       "saved state) and, when the run ends, run-NNN-results.csv (genes, behaviour, distance, best first). Every generation is saved: after a crash or Ctrl-C, 'ubot evolve --resume DIR' continues\n"
       "and ends with the same files as an uninterrupted run. Details: docs/experiments.md.\n"
       "Example: ubot evolve --robot worm-8 --controller wave --algorithm bsb-pso --behaviour 1 --particles 20 "
       "--generations 500 --runs 30 --seed 1 --out bsb-b1");
   c->add_option("--robot", o.robot, kRobotHelp)->capture_default_str();
   c->add_option("--controller", o.controller, "independent, wave or two-joint-wave (default: the robot's)");
-  c->add_option("--algorithm", o.algorithm, "ob-pso, bsb-pso, spso, hybrid or random (random search, the baseline) (required unless --resume)");
+  c->add_option("--algorithm", o.algorithm,
+                "ob-pso, bsb-pso, spso, hybrid, random (random search, the baseline) or map-elites (required unless "
+                "--resume)");
   c->add_option("--behaviour", o.behaviour,
-                "Behaviour vector for novelty and diversity: 1 centre trajectory, 2 speed projection, "
-                "3 end position, 4 distance")
+                "Behaviour vector for novelty, diversity and map-elites' grid: 1 centre trajectory, 2 speed "
+                "projection, 3 end position, 4 distance")
       ->capture_default_str();
-  c->add_option("--particles", o.particles, "Swarm size")->capture_default_str();
+  c->add_option("--particles", o.particles, "Swarm size (map-elites: children per generation)")->capture_default_str();
   c->add_option("--generations", o.generations, "Generations per run (hybrid: both phases)")->capture_default_str();
   c->add_option("--runs", o.runs, "Replicate runs (1 .. 1000); run r is seeded from (seed, r)")->capture_default_str();
   c->add_option("--seed", o.seed, "Experiment seed")->capture_default_str();
@@ -46,6 +50,15 @@ void addEvolveCommand(CLI::App& app, EvolveArguments& a) {
   c->add_option("--radius", o.radius, "spso: species radius in normalised gene space (default 0: 0.1 × √genes, a tenth of its diameter)");
   c->add_option("--novelty-generations", o.novelty_generations,
                 "hybrid: generations of BSB-PSO before OB-PSO takes over (default: half)");
+  c->add_option("--grid", o.grid,
+                "map-elites: cells per behaviour dimension, N1xN2... (default 20 per dimension; at most 1000000 "
+                "cells)");
+  c->add_option("--grid-bounds", o.grid_bounds,
+                "map-elites: the behaviour's range per dimension, lo:hi,lo:hi... (required; outside it: the edge "
+                "cells)");
+  c->add_option("--iso-sigma", o.iso_sigma, "map-elites: isotropic mutation, a fraction of each gene's range (default 0.01)");
+  c->add_option("--line-sigma", o.line_sigma,
+                "map-elites: spread along the line to a second elite (default 0.2; 0: isotropic mutation only)");
   c->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");
   c->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
   c->add_option("--precision", o.precision,

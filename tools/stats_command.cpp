@@ -96,6 +96,17 @@ int runStats(const StatsOptions& o) {
   }
   std::printf("\ndiversity: mean pairwise distance of each run's top %d results in the %s space\n", o.top,
               space.label.c_str());
+  const bool any_grid = std::any_of(comparison.experiments.begin(), comparison.experiments.end(),
+                                    [](const search::ExperimentFigures& f) { return !f.coverage.empty(); });
+  if (any_grid) {
+    std::printf("\nquality diversity (map-elites), the last generation's grid, mean ± sd over complete runs:\n");
+    for (const search::ExperimentFigures& f : comparison.experiments) {
+      if (f.coverage.empty()) continue;
+      std::printf("  %s: coverage %s ± %s (filled cells / cells), QD-score %s ± %s (sum of the elites' distances, m)\n",
+                  f.summary.dir.c_str(), fixed(f.coverage_mean, 4).c_str(), fixed(f.coverage_sd, 4).c_str(),
+                  fixed(f.qd_score_mean, 4).c_str(), fixed(f.qd_score_sd, 4).c_str());
+    }
+  }
   if (o.patterns) {
     std::printf("\npatterns: distinct rule classes ('none' not counted) among each run's top %d results\n", o.top);
     for (const ubot::ExperimentPatterns& p : report.patterns) {

@@ -19,6 +19,7 @@ add_library(ubot_robots
   fitness_oracle.cpp
   named_oracle.cpp
   oracle_problem.cpp
+  map_elites_options.cpp
   evolve_experiment.cpp
   evolution.cpp
   trajectory.cpp

@@ -9,6 +9,7 @@
 #include "search/json_integer.hpp"
 #include "search/run_files.hpp"
 #include "ubot/catalogue.hpp"
+#include "ubot/map_elites_options.hpp"
 #include "ubot/oracle_problem.hpp"
 #include "ubot/precision.hpp"
 
@@ -29,18 +30,32 @@ void requireRange(const std::string& option, T value, T lo, T hi) {
     bad(option + " " + std::to_string(value) + ": allowed " + std::to_string(lo) + " .. " + std::to_string(hi));
 }
 
+void validateSearch(const search::Config& c) {
+  try {
+    search::validate(c);
+  } catch (const std::invalid_argument& err) {
+    bad(std::string("search configuration: ") + err.what());
+  }
+}
+
 std::string absolute(const std::string& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
 
+constexpr const char* kAlgorithms = "ob-pso, bsb-pso, spso, hybrid, random, map-elites";
+
 search::Algorithm algorithmFrom(const std::string& name) {
-  if (name.empty()) bad("--algorithm is required; allowed: ob-pso, bsb-pso, spso, hybrid, random");
+  if (name.empty()) bad(std::string("--algorithm is required; allowed: ") + kAlgorithms);
   try {
     return search::parseAlgorithm(name);
   } catch (const std::invalid_argument&) {
-    bad("--algorithm: unknown '" + name + "'; allowed: ob-pso, bsb-pso, spso, hybrid, random");
+    bad("--algorithm: unknown '" + name + "'; allowed: " + kAlgorithms);
   }
 }
+
+// The options only MAP-Elites has: recorded in experiment.json for it alone,
+// so that the other algorithms' records are what they were before it.
+constexpr const char* kMapElitesOptions[] = {"grid", "grid-bounds", "iso-sigma", "line-sigma"};
 
 // experiment.json's ubot fields (the search adds its own: experimentRecord).
 json description(const Experiment& e) {
@@ -56,6 +71,8 @@ json description(const Experiment& e) {
   if (!in_float) options.erase("precision");
   const bool in_reference = oracle.engineName() != kOwnEngine;
   if (!in_reference) options.erase("engine");
+  if (e.plan.search.algorithm != search::Algorithm::map_elites)
+    for (const char* name : kMapElitesOptions) options.erase(name);
   json record{
       {"ubot_version", UBOT_VERSION},
       {"options", options},
@@ -103,6 +120,13 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   if ((gave_radius || o.radius >= 0) && algorithm != search::Algorithm::spso) bad("--radius: only for --algorithm spso");
   if ((gave_split || o.novelty_generations != -1) && algorithm != search::Algorithm::hybrid)
     bad("--novelty-generations: only for --algorithm hybrid");
+  const bool map_elites = algorithm == search::Algorithm::map_elites;
+  if (!map_elites) {
+    const bool set[] = {!o.grid.empty(), !o.grid_bounds.empty(), o.iso_sigma != -1, o.line_sigma != -1};
+    for (std::size_t i = 0; i < std::size(kMapElitesOptions); ++i)
+      if (gave(kMapElitesOptions[i]) || set[i])
+        bad("--" + std::string(kMapElitesOptions[i]) + ": only for --algorithm map-elites");
+  }
 
   search::Config& c = e.plan.search;
   c.algorithm = algorithm;
@@ -110,7 +134,8 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   // Each algorithm (and, for novelty, each behaviour) draws its own runs, so
   // experiments that share --seed are independent samples, as the unpaired
   // tests of `ubot stats` assume (docs/search.md, "Random numbers").
-  c.stream = search::fnv1a64(o.algorithm + (novelty ? "/behaviour " + std::to_string(o.behaviour) : ""));
+  c.stream = search::fnv1a64(o.algorithm +
+                             (novelty || map_elites ? "/behaviour " + std::to_string(o.behaviour) : ""));
   c.run = 0;
   c.generations = static_cast<std::size_t>(o.generations);
   c.pso.particles = static_cast<std::size_t>(o.particles);
@@ -132,11 +157,9 @@ Experiment resolveExperiment(const EvolveOptions& given) {
     c.hybrid.novelty_generations = static_cast<std::size_t>(o.novelty_generations);
     c.hybrid.objective_generations = static_cast<std::size_t>(o.generations - o.novelty_generations);
   }
-  try {
-    search::validate(c);
-  } catch (const std::invalid_argument& err) {
-    bad(std::string("search configuration: ") + err.what());
-  }
+  // MAP-Elites' grid needs the behaviour's dimension, which the episode
+  // gives: it is checked once the oracle is built.
+  if (!map_elites) validateSearch(c);
 
   o.module_file = absolute(o.module_file.empty() ? defaultModuleFile() : o.module_file);
   e.module_path = o.module_file;
@@ -165,6 +188,21 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   for (const GeneRange& g : e.oracle->geneRanges()) e.plan.layout.gene_names.push_back(g.name);
   e.plan.layout.behaviour_dim = static_cast<std::size_t>(behaviourSize(o.behaviour, e.oracle->samples()));
   e.plan.layout.descriptor_names = OracleProblem(*e.oracle, e.behaviour).descriptorNames();
+  if (map_elites) {
+    const std::size_t dim = e.plan.layout.behaviour_dim;
+    readGrid(o.grid, dim, o.behaviour, c.map_elites);
+    readGridBounds(o.grid_bounds, dim, o.behaviour, c.map_elites);
+    if (o.grid.empty() && !gave("grid")) o.grid = gridText(c.map_elites);
+    if (o.iso_sigma == -1 && !gave("iso-sigma")) o.iso_sigma = c.map_elites.iso_sigma;
+    if (o.line_sigma == -1 && !gave("line-sigma")) o.line_sigma = c.map_elites.line_sigma;
+    for (const auto& [name, value] : {std::pair{"--iso-sigma", o.iso_sigma}, std::pair{"--line-sigma", o.line_sigma}})
+      if (!(value >= 0 && value <= 10))
+        bad(std::string(name) + " " + std::to_string(value) +
+            ": allowed 0 .. 10 (a fraction of each gene's range; 0 turns the term off)");
+    c.map_elites.iso_sigma = o.iso_sigma;
+    c.map_elites.line_sigma = o.line_sigma;
+    validateSearch(c);
+  }
   e.plan.description = description(e);
   return e;
 }
@@ -183,6 +221,10 @@ json givenOptionsJson(const EvolveOptions& o) {
               {"k", orNull(o.k, o.k == -1)},
               {"radius", orNull(o.radius, o.radius < 0)},
               {"novelty-generations", orNull(o.novelty_generations, o.novelty_generations == -1)},
+              {"grid", o.grid},
+              {"grid-bounds", o.grid_bounds},
+              {"iso-sigma", orNull(o.iso_sigma, o.iso_sigma == -1)},
+              {"line-sigma", orNull(o.line_sigma, o.line_sigma == -1)},
               {"seconds", o.seconds},
               {"module", o.module_file.empty() ? std::string() : absolute(o.module_file)},
               {"precision", o.precision},
@@ -225,6 +267,11 @@ EvolveOptions optionsFromJson(const json& j, const std::string& file) {
     o.precision = j.contains("precision") ? j.at("precision").get<std::string>() : std::string("double");
     // ... and in our engine.
     o.engine = j.contains("engine") ? j.at("engine").get<std::string>() : std::string(kOwnEngine);
+    // Only MAP-Elites records its grid.
+    if (j.contains("grid")) o.grid = j.at("grid").get<std::string>();
+    if (j.contains("grid-bounds")) o.grid_bounds = j.at("grid-bounds").get<std::string>();
+    if (j.contains("iso-sigma") && !j.at("iso-sigma").is_null()) o.iso_sigma = j.at("iso-sigma").get<double>();
+    if (j.contains("line-sigma") && !j.at("line-sigma").is_null()) o.line_sigma = j.at("line-sigma").get<double>();
   } catch (const json::exception& err) {
     bad(file + ": field 'options' is not what ubot evolve writes: " + err.what());
   }

@@ -29,6 +29,10 @@ struct EvolveOptions {
   long k = -1;                    // bsb-pso, hybrid; -1: the search default (15)
   double radius = -1;             // spso; < 0: the search default (0: 0.1 × √genes)
   long novelty_generations = -1;  // hybrid; -1: half the generations
+  std::string grid;               // map-elites: cells per dimension, "20x20"; "": 20 per dimension
+  std::string grid_bounds;        // map-elites: the behaviour's bounds, "lo:hi,lo:hi" (required)
+  double iso_sigma = -1;          // map-elites; < 0: the search default (0.01)
+  double line_sigma = -1;         // map-elites; < 0: the search default (0.2)
   double seconds = -1;            // < 0: the module file's episode length
   std::string module_file;        // "": the default module file
   std::string precision = "double";  // the engine's lanes: double or float (ubot/precision.hpp)

@@ -73,16 +73,23 @@ json statsTable(const search::ExperimentComparison& c, const std::vector<std::st
   json rows = json::array();
   for (std::size_t e = 0; e < c.experiments.size(); ++e) {
     const search::ExperimentFigures& f = c.experiments[e];
-    rows.push_back({{"name", names.at(e)},
-                    {"algorithm", f.summary.algorithm},
-                    {"runs", f.best.size()},
-                    {"best_mean", roundedNumber(f.best_mean)},
-                    {"best_sd", roundedNumber(f.best_sd)},
-                    {"best_median", roundedNumber(f.best_median)},
-                    {"reached", f.reach_summary.reached},
-                    {"generations_mean", roundedNumber(f.reach_summary.mean_counting_budget, 1)},
-                    {"generations_mean_of_reached", roundedNumber(f.reach_summary.mean_of_reached, 1)},
-                    {"diversity_mean", roundedNumber(f.diversity_mean)}});
+    json row{{"name", names.at(e)},
+             {"algorithm", f.summary.algorithm},
+             {"runs", f.best.size()},
+             {"best_mean", roundedNumber(f.best_mean)},
+             {"best_sd", roundedNumber(f.best_sd)},
+             {"best_median", roundedNumber(f.best_median)},
+             {"reached", f.reach_summary.reached},
+             {"generations_mean", roundedNumber(f.reach_summary.mean_counting_budget, 1)},
+             {"generations_mean_of_reached", roundedNumber(f.reach_summary.mean_of_reached, 1)},
+             {"diversity_mean", roundedNumber(f.diversity_mean)}};
+    if (!f.coverage.empty()) {  // MAP-Elites: the last generation's grid
+      row["coverage_mean"] = roundedNumber(f.coverage_mean);
+      row["coverage_sd"] = roundedNumber(f.coverage_sd);
+      row["qd_score_mean"] = roundedNumber(f.qd_score_mean);
+      row["qd_score_sd"] = roundedNumber(f.qd_score_sd);
+    }
+    rows.push_back(row);
   }
   json pairs = json::array();
   for (const search::PairComparison& p : c.pairs)

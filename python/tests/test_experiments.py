@@ -115,3 +115,20 @@ def test_ctrl_c_stops_with_everything_saved_and_resumes_to_the_same_files(tmp_pa
     ubot.evolve(resume=tmp_path / "stopped")
     ubot.evolve(out=tmp_path / "whole", **options)
     assert files(tmp_path / "stopped") == files(tmp_path / "whole")
+
+
+MAP_ELITES = dict(robot="worm-4", controller="wave", algorithm="map-elites", behaviour=3, grid="4x4",
+                  grid_bounds="-0.2:0.2,-0.2:0.2", particles=4, generations=3, runs=1, seed=3, seconds=1)
+
+
+def test_map_elites_writes_the_files_of_ubot_evolve_and_its_grid_figures(tmp_path, cli):
+    summary = ubot.evolve(out=tmp_path / "py", threads=1, **MAP_ELITES)
+    cli("evolve", *cli_options(MAP_ELITES), "--out", tmp_path / "cli")
+    assert files(tmp_path / "py") == files(tmp_path / "cli")
+    run = summary["runs"][0]
+    assert run["coverage"].shape == (3,) and run["qd_score"].shape == (3,)
+    assert np.all(np.diff(run["coverage"]) >= 0) and np.all(np.diff(run["qd_score"]) >= 0)
+    assert 0 < run["coverage"][-1] <= 1
+    assert summary["record"]["search"]["map_elites"]["grid"] == [4, 4]
+    with pytest.raises(ValueError, match="--grid-bounds is required"):
+        ubot.evolve(out=tmp_path / "bad", **dict(MAP_ELITES, grid_bounds=None))

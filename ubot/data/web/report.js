@@ -114,6 +114,17 @@
           num(r.generations_mean_of_reached, 1) + '</td><td>' + num(r.diversity_mean, 4) + '</td></tr>';
     });
     html += '</table>';
+    var grids = t.rows.filter(function (r) { return r.coverage_mean !== undefined; });
+    if (grids.length) {
+      html += '<table><tr><th>experiment (map-elites)</th><th>coverage, mean ± sd</th>' +
+          '<th>QD-score (m), mean ± sd</th></tr>';
+      grids.forEach(function (r) {
+        html += '<tr><td>' + r.name + '</td><td>' + num(r.coverage_mean, 4) + ' ± ' + num(r.coverage_sd, 4) +
+            '</td><td>' + num(r.qd_score_mean, 4) + ' ± ' + num(r.qd_score_sd, 4) + '</td></tr>';
+      });
+      html += '</table><p class="note">The last generation\'s grid: filled cells / cells, and the sum of ' +
+          'the elites\' distances.</p>';
+    }
     if (t.pairs.length) {
       html += '<table><tr><th>experiment</th><th>other</th><th>Student t p</th><th>Welch t p</th>' +
           '<th>Mann–Whitney U p</th></tr>';
