@@ -64,7 +64,7 @@ void readGrid(const std::string& text, std::size_t dim, int behaviour, search::M
 void readGridBounds(const std::string& text, std::size_t dim, int behaviour, search::MapElitesParams& out) {
   if (text.empty())
     bad("--grid-bounds is required for --algorithm map-elites: the behaviour's range per dimension as lo:hi,... "
-        "(" + dimensions(dim, behaviour) + "; e.g. --grid-bounds -1:1,-1:1 for behaviour 3, the end position in m)");
+        "(" + dimensions(dim, behaviour) + "; e.g. --grid-bounds -4:4,-4:4 for behaviour 3, the end position in m)");
   out.lower.clear();
   out.upper.clear();
   const std::vector<std::string_view> pairs = split(text, ',');
