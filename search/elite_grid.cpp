@@ -23,8 +23,9 @@ std::size_t EliteGrid::cellOf(std::span<const double> behaviour) const {
   for (std::size_t d = 0; d < grid_.size(); ++d) {
     const double n = static_cast<double>(grid_[d]);
     const double t = std::floor((behaviour[d] - lower_[d]) / (upper_[d] - lower_[d]) * n);
-    // Compared as doubles before the conversion, which is undefined out of range.
-    const std::size_t c = t <= 0.0 ? 0 : t >= n - 1.0 ? grid_[d] - 1 : static_cast<std::size_t>(t);
+    // Compared as doubles before the conversion, which is undefined out of
+    // range (a NaN, which no admitted behaviour holds, lands in cell 0).
+    const std::size_t c = !(t > 0.0) ? 0 : t >= n - 1.0 ? grid_[d] - 1 : static_cast<std::size_t>(t);
     cell = cell * grid_[d] + c;
   }
   return cell;
@@ -70,7 +71,9 @@ void EliteGrid::restore(std::vector<Individual> log) {
   slot_.clear();
   for (std::size_t i = 0; i < log.size(); ++i) {
     const Individual& ind = log[i];
-    if (ind.failed || ind.empty() || ind.behaviour.size() != grid_.size() || !offer(ind))
+    const bool finite = std::isfinite(ind.objective) &&
+                        std::all_of(ind.behaviour.begin(), ind.behaviour.end(), [](double b) { return std::isfinite(b); });
+    if (ind.failed || ind.empty() || !finite || ind.behaviour.size() != grid_.size() || !offer(ind))
       throw std::invalid_argument("elite log: entry " + std::to_string(i) + " (id " + std::to_string(ind.id) +
                                   ") is not one this grid admits after the entries before it");
   }

@@ -51,8 +51,8 @@ class EliteGrid {
   std::vector<Individual> byObjective() const;
 
   // Rebuilds the grid by offering the log's entries in order. Throws
-  // std::invalid_argument if an entry failed, has another behaviour size, or
-  // does not enter its cell (a log this grid did not write).
+  // std::invalid_argument if an entry failed, is not finite, has another
+  // behaviour size, or does not enter its cell (a log this grid did not write).
   void restore(std::vector<Individual> log);
 
  private:

@@ -79,6 +79,9 @@ TEST(EliteGrid, AnEliteIsReplacedOnlyByAStrictlyBetterOne) {
   std::vector<Individual> forged = grid.log();
   std::swap(forged[0], forged[2]);
   EXPECT_THROW(again.restore(forged), std::invalid_argument);
+  forged = grid.log();
+  forged[1].behaviour[0] = std::numeric_limits<double>::quiet_NaN();  // a state's null read back
+  EXPECT_THROW(again.restore(forged), std::invalid_argument);
 }
 
 TEST(Variation, TheChildIsTheNextDrawsOfIsoPlusLineAndStaysInItsBox) {
