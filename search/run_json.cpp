@@ -122,13 +122,13 @@ Individual individualFromJson(const json& j, const std::string& where, std::size
 
 json recordToJson(const GenerationRecord& r, bool quality_diversity) {
   json out{{"generation", r.generation},
-              {"evaluations", r.evaluations},
-              {"best_objective", exactJson(r.best_objective)},
-              {"archive_size", r.archive_size},
-              {"mean_sparseness", exactJson(r.mean_sparseness)},
-              {"threshold", exactJson(r.threshold)},
-              {"species", r.species},
-              {"failed", r.failed}};
+           {"evaluations", r.evaluations},
+           {"best_objective", exactJson(r.best_objective)},
+           {"archive_size", r.archive_size},
+           {"mean_sparseness", exactJson(r.mean_sparseness)},
+           {"threshold", exactJson(r.threshold)},
+           {"species", r.species},
+           {"failed", r.failed}};
   if (quality_diversity) {
     out["filled"] = r.filled;
     out["coverage"] = exactJson(r.coverage);
