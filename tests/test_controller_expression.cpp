@@ -192,6 +192,8 @@ TEST(ControllerExpression, BadExpressionsNameTheFaultAndItsCharacter) {
       {"expr:p1; p1 in [0 1]", "a range is [lo, hi]"},
       {"expr:p65 in [0, 1]; p65", "genes are p1 to p64"},
       {"expr:p65", "character 6: Unexpected token \"p65\""},
+      {"expr:p1; p99999999999 in [0, 1]", "genes are p1 to p64"},
+      {"expr:J00[99999999999] = p1; p1 in [0, 1]", "module number 99999999999 is too large"},
       {"expr:J20 = p1; p1 in [0, 1]", "a target is J00, J10"},
       {"expr:p1 = 3; p1 in [0, 1]", "character 9: '=' may only follow a target"},
       {"expr:J00 = p1; J00 = 2*p1; p1 in [0, 1]", "two formulas for the same target"},

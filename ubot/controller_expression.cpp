@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <regex>
 
 #include <muParser.h>
@@ -109,86 +110,97 @@ std::vector<int> checkFormula(const std::string& spec, std::size_t at, const std
 
 }  // namespace
 
+namespace {
+
+// "pK in [LO, HI] [periodic]" at character `at` of spec, already matched as m.
+GeneRange parseRange(const std::string& spec, std::size_t at, const std::smatch& m) {
+  if (m[1].length() > 3 || std::stoi(m[1]) < 1 || std::stoi(m[1]) > kMaxExpressionGenes)
+    fault(spec, at, "gene p" + m[1].str() + ": genes are p1 to p" + std::to_string(kMaxExpressionGenes));
+  const std::string inner = m[2];
+  const std::size_t inner_at = at + m.position(2);
+  int depth = 0;
+  std::size_t comma = std::string::npos;  // the comma outside any function's parentheses
+  for (std::size_t c = 0; c < inner.size() && comma == std::string::npos; ++c)
+    if (inner[c] == '(') ++depth;
+    else if (inner[c] == ')') --depth;
+    else if (inner[c] == ',' && depth == 0) comma = c;
+  if (comma == std::string::npos) fault(spec, inner_at, "a range is [lo, hi]");
+  std::size_t l0 = 0, l1 = 0;
+  const std::string lo = trim(inner.substr(0, comma), &l0), hi = trim(inner.substr(comma + 1), &l1);
+  GeneRange g{geneName(std::stoi(m[1])), constant(spec, inner_at + l0, lo), constant(spec, inner_at + comma + 1 + l1, hi),
+              m[3].matched};
+  if (!(g.lo < g.hi)) fault(spec, inner_at, g.name + ": needs lo < hi, got [" + number(g.lo) + ", " + number(g.hi) + "]");
+  return g;
+}
+
+// "[TARGET =] FORMULA" at character `at` of spec; adds the genes it uses to first_use.
+ExpressionPart parsePart(const std::string& spec, std::size_t at, const std::string& part,
+                         std::vector<std::size_t>& first_use) {
+  static const std::regex target(R"((J00|J10)\s*(\[\s*([0-9]+)\s*\])?\s*=([^=].*|)$)");
+  ExpressionPart p;
+  p.formula = part;
+  std::size_t formula_at = at;
+  std::smatch m;
+  if (std::regex_match(part, m, target)) {
+    p.joint = m[1] == "J00" ? 0 : 1;
+    if (m[3].matched) {
+      if (m[3].length() > 3) fault(spec, at + m.position(3), "module number " + m[3].str() + " is too large");
+      p.module = std::stoi(m[3]);
+    }
+    std::size_t lead = 0;
+    p.formula = trim(m[4], &lead);
+    formula_at = at + m.position(4) + lead;
+  } else if (part[0] == 'J' && assignment(part) != std::string::npos) {
+    fault(spec, at, "a target is J00, J10, J00[k] or J10[k], then '='");
+  }
+  for (int k : checkFormula(spec, formula_at, p.formula))
+    if (first_use[k] == std::string::npos) first_use[k] = formula_at;
+  return p;
+}
+
+}  // namespace
+
 std::shared_ptr<const ControllerExpression> ControllerExpression::parse(const std::string& spec) {
   const std::string prefix = "expr:";
   if (spec.rfind(prefix, 0) != 0) throw InputError("controller '" + spec + "': an expression starts with 'expr:'");
   static const std::regex range(R"(p([0-9]+)\s+in\s*\[(.*)\]\s*(periodic)?)");
-  static const std::regex target(R"((J00|J10)\s*(\[\s*([0-9]+)\s*\])?\s*=([^=].*|)$)");
 
   auto e = std::make_shared<ControllerExpression>();
-  std::vector<const GeneRange*> ranged(kMaxExpressionGenes + 1, nullptr);
-  std::vector<GeneRange> ranges(kMaxExpressionGenes + 1);
+  std::vector<std::optional<GeneRange>> ranges(kMaxExpressionGenes + 1);
   std::vector<std::size_t> first_use(kMaxExpressionGenes + 1, std::string::npos);
-  std::size_t start = prefix.size();
-  while (start <= spec.size()) {
-    std::size_t end = spec.find(';', start);
-    if (end == std::string::npos) end = spec.size();
+  for (std::size_t start = prefix.size(); start <= spec.size();) {
+    const std::size_t end = std::min(spec.find(';', start), spec.size());
     std::size_t lead = 0;
     const std::string part = trim(spec.substr(start, end - start), &lead);
     const std::size_t at = start + lead;
     start = end + 1;
     if (part.empty()) continue;
-    std::smatch s;
-    if (std::regex_match(part, s, range)) {
-      const int k = std::stoi(s[1]);
-      if (k < 1 || k > kMaxExpressionGenes)
-        fault(spec, at, "gene p" + s[1].str() + ": genes are p1 to p" + std::to_string(kMaxExpressionGenes));
-      if (ranged[k]) fault(spec, at, geneName(k) + " has two ranges");
-      const std::string inner = s[2];
-      const std::size_t inner_at = at + s.position(2);
-      int depth = 0;
-      std::size_t comma = std::string::npos;
-      for (std::size_t c = 0; c < inner.size() && comma == std::string::npos; ++c)
-        if (inner[c] == '(') ++depth;
-        else if (inner[c] == ')') --depth;
-        else if (inner[c] == ',' && depth == 0) comma = c;
-      if (comma == std::string::npos) fault(spec, inner_at, "a range is [lo, hi]");
-      std::size_t l0 = 0, l1 = 0;
-      const std::string lo_text = trim(inner.substr(0, comma), &l0), hi_text = trim(inner.substr(comma + 1), &l1);
-      GeneRange& g = ranges[k];
-      g.name = geneName(k);
-      g.lo = constant(spec, inner_at + l0, lo_text);
-      g.hi = constant(spec, inner_at + comma + 1 + l1, hi_text);
-      g.periodic = s[3].matched;
-      if (!(g.lo < g.hi)) fault(spec, inner_at, g.name + ": needs lo < hi, got [" + number(g.lo) + ", " + number(g.hi) + "]");
-      ranged[k] = &g;
+    std::smatch m;
+    if (std::regex_match(part, m, range)) {
+      const GeneRange g = parseRange(spec, at, m);
+      std::optional<GeneRange>& slot = ranges[std::stoi(m[1])];
+      if (slot) fault(spec, at, g.name + " has two ranges");
+      slot = g;
       continue;
     }
-    ExpressionPart p;
-    std::size_t formula_at = at;
-    std::string formula = part;
-    if (std::regex_match(part, s, target)) {
-      p.joint = s[1] == "J00" ? 0 : 1;
-      if (s[3].matched) {
-        if (s[3].length() > 3) fault(spec, at + s.position(3), "module number " + s[3].str() + " is too large");
-        p.module = std::stoi(s[3]);
-      }
-      std::size_t l = 0;
-      formula = trim(s[4], &l);
-      formula_at = at + s.position(4) + l;
-    } else if (part[0] == 'J' && assignment(part) != std::string::npos) {
-      fault(spec, at, "a target is J00, J10, J00[k] or J10[k], then '='");
-    }
+    const ExpressionPart p = parsePart(spec, at, part, first_use);
     for (const ExpressionPart& q : e->parts_)
       if (q.joint == p.joint && q.module == p.module) fault(spec, at, "two formulas for the same target");
-    for (int k : checkFormula(spec, formula_at, formula))
-      if (first_use[k] == std::string::npos) first_use[k] = formula_at;
-    p.formula = formula;
     e->parts_.push_back(p);
   }
   if (e->parts_.empty()) fault(spec, prefix.size(), "no formula (e.g. expr:p1 + p2*sin(w*t + i*p3); p1 in [...]; ...)");
 
-  int K = 0;
+  int K = 0;  // genes p1..pK: the largest index named
   for (int k = 1; k <= kMaxExpressionGenes; ++k)
-    if (ranged[k] || first_use[k] != std::string::npos) K = k;
-  for (int k = 1; k <= K; ++k)
-    if (!ranged[k]) {
-      const std::string pk = geneName(k);
+    if (ranges[k] || first_use[k] != std::string::npos) K = k;
+  if (K == 0) fault(spec, prefix.size(), "an expression controller needs at least one gene, p1 (with its range)");
+  for (int k = 1; k <= K; ++k) {
+    const std::string pk = geneName(k);
+    if (!ranges[k])
       fault(spec, first_use[k] == std::string::npos ? spec.size() : first_use[k],
             pk + " has no range: add '; " + pk + " in [lo, hi]' (genes p1..p" + std::to_string(K) + " each need one)");
-    }
-  if (K == 0) fault(spec, prefix.size(), "an expression controller needs at least one gene, p1 (with its range)");
-  for (int k = 1; k <= K; ++k) e->genes_.push_back(ranges[k]);
+    e->genes_.push_back(*ranges[k]);
+  }
 
   e->text_ = prefix;
   for (const ExpressionPart& p : e->parts_) {
