@@ -10,6 +10,7 @@ pybind11_add_module(ubot_python MODULE
   oracle_bindings.cpp
   gait_bindings.cpp
   experiment_bindings.cpp
+  coevolve_bindings.cpp
   interruptible.cpp
 )
 set_target_properties(ubot_python PROPERTIES OUTPUT_NAME ubot LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python")

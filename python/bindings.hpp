@@ -14,5 +14,7 @@ py::class_<ubot::FitnessOracle> bindOracle(py::module_& m);
 void bindGaits(py::module_& m, py::class_<ubot::FitnessOracle>& oracle);
 // ubot.evolve(), ubot.read_experiment().
 void bindExperiments(py::module_& m);
+// ubot.coevolve().
+void bindCoevolution(py::module_& m);
 
 }  // namespace ubot_python

@@ -31,4 +31,5 @@ PYBIND11_MODULE(ubot, m) {
   py::class_<ubot::FitnessOracle> oracle = ubot_python::bindOracle(m);
   ubot_python::bindGaits(m, oracle);
   ubot_python::bindExperiments(m);
+  ubot_python::bindCoevolution(m);
 }

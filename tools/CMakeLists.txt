@@ -13,6 +13,8 @@ target_sources(ubot PRIVATE report_command.cpp view_command.cpp)
 target_link_libraries(ubot PRIVATE ubot_search)
 # ubot bench: our engine, and the peers that CMake found (bench/, bench/peers).
 target_sources(ubot PRIVATE bench_command.cpp)
+# ubot coevolve: configurations and their control evolved together (docs/coevolution.md).
+target_sources(ubot PRIVATE coevolve_command.cpp)
 target_link_libraries(ubot PRIVATE ubot_bench)
 # The cross-check against Bullet, when CMake found it (bench/validation, docs/validation.md).
 if(UBOT_HAVE_BULLET)

@@ -5,6 +5,7 @@
 
 #include "bench_command.hpp"
 #include "classify_command.hpp"
+#include "coevolve_command.hpp"
 #include "commands.hpp"
 #include "crosscheck_command.hpp"
 #include "evolve_command.hpp"
@@ -52,6 +53,8 @@ int main(int argc, char** argv) {
   tools::addViewCommand(app, view);
   tools::ReproduceArguments reproduce;
   tools::addReproduceCommand(app, reproduce);
+  tools::CoevolveArguments coevolve;
+  tools::addCoevolveCommand(app, coevolve);
   tools::BenchOptions bench;
   tools::addBenchCommand(app, bench);
   // An unknown command word: say which ones there are.
@@ -92,6 +95,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("view")) return tools::runView(view);
     if (app.got_subcommand("reproduce")) return tools::runReproduce(reproduce, *ranks);
     if (app.got_subcommand("bench")) return tools::runBench(bench);
+    if (app.got_subcommand("coevolve")) return tools::runCoevolve(coevolve);
   } catch (const ubot::InputError& e) {
     std::cerr << "ubot: error: " << e.what() << "\n";
     return ranks->fail(2);

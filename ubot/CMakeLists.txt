@@ -31,6 +31,15 @@ add_library(ubot_robots
   reproduction.cpp
   reproduction_verdicts.cpp
 )
+# ubot coevolve: configurations and their control evolved together (docs/coevolution.md).
+target_sources(ubot_robots PRIVATE
+  configuration_json.cpp
+  configuration_genome.cpp
+  configuration_mutation.cpp
+  coevolution.cpp
+  coevolution_control.cpp
+  coevolution_files.cpp
+)
 # ubot report and ubot view: self-contained HTML pages (docs/report.md).
 target_sources(ubot_robots PRIVATE
   trajectory_encoding.cpp
