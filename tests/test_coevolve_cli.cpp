@@ -100,8 +100,13 @@ TEST(CoevolveCli, BestConfigurationReplaysItsDistanceInSimDrawAndExport) {
     EXPECT_EQ(j["controller"], "two-joint-wave") << sim.out;
   }
   const std::string file = dir + "/best-001.json";
+  const auto first = cells(best[1]);
+  const std::string genes = first[8] + "," + first[9] + "," + first[10] + "," + first[11];
   EXPECT_EQ(cli::run("draw --robot " + file + " --out " + dir + "-best.svg").code, 0);
   EXPECT_EQ(cli::run("export --robot " + file + " --format urdf --out " + dir + "-best.urdf").code, 0);
+  const cli::Result view = cli::run("view --robot " + file + " --genes " + genes + " --seconds 1 --out " + dir + "-best.html");
+  EXPECT_EQ(view.code, 0) << view.out;
+  EXPECT_TRUE(fs::exists(dir + "-best.html"));
 }
 
 TEST(CoevolveCli, SameFilesAtOneAndTwoThreads) {

@@ -296,7 +296,7 @@ void Coevolution::save(const std::vector<Candidate>& evaluated, const std::vecto
     const std::string about = "ubot coevolve, seed " + std::to_string(options_.seed) + ": rank " +
                               std::to_string(r + 1) + ", candidate " + std::to_string(c.id) + " of generation " +
                               std::to_string(c.generation) + ", distance " + search::exactNumber(c.distance) +
-                              " m in " + std::to_string(options_.seconds) + " s with " + options_.controller +
+                              " m in " + search::exactNumber(options_.seconds) + " s with " + options_.controller +
                               " genes " + genes;
     search::writeFileIfChanged(d + files::bestFile(r + 1),
                                configurationJson(module_, candidateConfiguration(c, controller_), about));
