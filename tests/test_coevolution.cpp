@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "test_models.hpp"
@@ -218,16 +219,28 @@ TEST(Coevolution, EveryConfigurationSearchedPassesTheChecksAndRefusalsAreCounted
       std::istringstream csv(readFile(dir + name));
       std::string line;
       std::getline(csv, line);
+      std::set<std::string> codes;
       while (std::getline(csv, line)) {
         std::vector<std::string> cells;
         std::stringstream s(line);
         for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
         ASSERT_GE(cells.size(), 9u);
         EXPECT_EQ(ubot::whyInvalid(r, ubot::genomeFromCode(cells[8], name)), "") << cells[8];
+        EXPECT_TRUE(codes.insert(cells[8]).second) << name << ": a body evaluated twice in one generation";
         ++rows;
       }
     }
     EXPECT_EQ(rows, evaluated);
+    std::istringstream best_csv(readFile(dir + "/best.csv"));
+    std::set<std::string> bodies;
+    std::string line;
+    for (std::getline(best_csv, line); std::getline(best_csv, line);) {
+      std::stringstream s(line);
+      std::string code;
+      for (int k = 0; k <= 7; ++k) std::getline(s, code, ',');
+      EXPECT_TRUE(bodies.insert(code).second) << "the population holds " << code << " twice";
+    }
+    EXPECT_EQ(bodies.size(), 4u);
   }
   EXPECT_GT(rejected, 0u) << "the operators do propose invalid configurations, which were refused";
 }

@@ -232,7 +232,16 @@ bool Coevolution::step() {
     Candidate c;
     Drawn d;
     if (g == 0) {
-      d = validRandomGenome(rule_, rng_, kTries);
+      // A random body not drawn already in this generation.
+      for (int t = 0; t < kTries; ++t) {
+        const int refused = d.rejected;
+        d = validRandomGenome(rule_, rng_, kTries);
+        d.rejected += refused;
+        if (!d.genome || std::none_of(drawn.begin(), drawn.end(),
+                                      [&](const Candidate& k) { return k.genome == *d.genome; }))
+          break;
+        d.genome.reset();
+      }
       if (!d.genome)
         bad("no valid configuration of " + std::to_string(options_.min_modules) + " .. " +
             std::to_string(options_.max_modules) + " modules in " + std::to_string(kTries) +
@@ -242,7 +251,11 @@ bool Coevolution::step() {
       const std::size_t a = static_cast<std::size_t>(rng_.uniform01() * static_cast<double>(population_.size()));
       const std::size_t b = static_cast<std::size_t>(rng_.uniform01() * static_cast<double>(population_.size()));
       const Candidate& parent = population_[std::min({a, b, population_.size() - 1})];
-      d = validMutation(parent.genome, rule_, rng_, kTries);
+      // Not a body the population or this generation already holds.
+      std::vector<const ConfigurationGenome*> known;
+      for (const Candidate& p : population_) known.push_back(&p.genome);
+      for (const Candidate& k : drawn) known.push_back(&k.genome);
+      d = validMutation(parent.genome, rule_, rng_, kTries, known);
       c.parent = parent.id;
       c.genes = parent.genes;
     }

@@ -128,11 +128,15 @@ Mutation mutate(const ConfigurationGenome& g, const ValidityRule& rule, search::
   return out;
 }
 
-Drawn validMutation(const ConfigurationGenome& parent, const ValidityRule& rule, search::Rng& rng, int tries) {
+Drawn validMutation(const ConfigurationGenome& parent, const ValidityRule& rule, search::Rng& rng, int tries,
+                    const std::vector<const ConfigurationGenome*>& known) {
   Drawn out;
   for (int t = 0; t < tries; ++t) {
     Mutation m = mutate(parent, rule, rng);
-    if (m.genome == parent) continue;  // a redock to the same faces: nothing to evaluate
+    // A redock to the same faces, or a body already in hand: nothing new to evaluate.
+    if (m.genome == parent ||
+        std::any_of(known.begin(), known.end(), [&](const ConfigurationGenome* k) { return *k == m.genome; }))
+      continue;
     if (!whyInvalid(rule, m.genome).empty()) {
       ++out.rejected;
       continue;

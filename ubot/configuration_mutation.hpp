@@ -39,14 +39,17 @@ struct Mutation {
 };
 Mutation mutate(const ConfigurationGenome& g, const ValidityRule& rule, search::Rng& rng);
 
-// What a bounded redraw gave: a valid genome different from the parent (none
-// when every try failed) and the draws refused by the rule on the way.
+// What a bounded redraw gave: a valid genome different from the parent and
+// from every `known` one (none when every try failed), and the draws refused
+// by the rule on the way (a draw equal to a known genome is redrawn
+// uncounted: it is valid, only not new).
 struct Drawn {
   std::optional<ConfigurationGenome> genome;
   std::string op;
   int rejected = 0;
 };
-Drawn validMutation(const ConfigurationGenome& parent, const ValidityRule& rule, search::Rng& rng, int tries);
+Drawn validMutation(const ConfigurationGenome& parent, const ValidityRule& rule, search::Rng& rng, int tries,
+                    const std::vector<const ConfigurationGenome*>& known = {});
 
 // A random valid genome: a module count uniform in the budget, grown by
 // add-module draws (each kept only if the tree so far has no overlap), then
