@@ -15,6 +15,8 @@
 #include "ubot/coevolution.hpp"
 #include "ubot/configuration_json.hpp"
 #include "ubot/configuration_mutation.hpp"
+#include "ubot/fitness_oracle.hpp"
+#include "ubot/robot.hpp"
 
 namespace {
 
@@ -243,6 +245,32 @@ TEST(Coevolution, EveryConfigurationSearchedPassesTheChecksAndRefusalsAreCounted
     EXPECT_EQ(bodies.size(), 4u);
   }
   EXPECT_GT(rejected, 0u) << "the operators do propose invalid configurations, which were refused";
+}
+
+// The inner search's particle 0 starts on the inherited genes: one particle
+// for one generation evaluates exactly them; a larger search never ends
+// below them.
+TEST(Coevolution, InnerSearchStartsOnTheInheritedGenes) {
+  const ubot::EpisodeSettings settings{1.0, desc().sample_period};
+  ubot::Configuration worm3 = ubot::toConfiguration(
+      fromCode("2 0:P10.end>P00.end@0/2 1:P10.end>P00.end@0/2"), ubot::ControllerType::Wave, "worm3");
+  ubot::checkConfiguration(desc(), worm3);
+  const std::vector<double> inherited{-0.2, 1.1, 0.7};
+  const ubot::FitnessOracle oracle(ubot::buildRobot(desc(), worm3), ubot::ControllerType::Wave, settings);
+  const double alone = oracle.evaluate(inherited, 1).front().distance;
+  const ubot::ControlResult one =
+      ubot::psoControlSearch(desc(), ubot::ControllerType::Wave, settings, 1, 1, 1)(worm3, inherited, 5);
+  EXPECT_EQ(one.genes, inherited);
+  EXPECT_EQ(one.distance, alone);
+  EXPECT_EQ(one.episodes, 1u);
+  const ubot::ControlResult more =
+      ubot::psoControlSearch(desc(), ubot::ControllerType::Wave, settings, 1, 4, 3)(worm3, inherited, 5);
+  EXPECT_GE(more.distance, alone);
+  EXPECT_EQ(more.episodes, 12u);
+  // Without inherited genes the swarm is the run's own random draw.
+  const ubot::ControlResult fresh =
+      ubot::psoControlSearch(desc(), ubot::ControllerType::Wave, settings, 1, 1, 1)(worm3, {}, 5);
+  EXPECT_NE(fresh.genes, inherited);
 }
 
 TEST(Coevolution, RefusesOptionsOutsideTheirRanges) {

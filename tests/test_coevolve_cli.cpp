@@ -151,6 +151,21 @@ TEST(CoevolveCli, KilledThenResumedGivesTheFilesOfAnUninterruptedRun) {
   EXPECT_TRUE(before == cli::filesOf(cut));
 }
 
+TEST(CoevolveCli, CtrlCStopsWithExitCode130AndResumeFinishes) {
+  const std::string whole = freshDir("int-whole"), cut = freshDir("int-cut");
+  const std::string args = kTiny + "--generations 10 ";
+  ASSERT_EQ(cli::run(args + "--out " + whole).code, 0);
+  const pid_t pid = cli::spawn(args + "--out " + cut, cut + ".log");
+  ASSERT_TRUE(waitForGenerations(pid, cut, 1)) << "finished before it could be stopped";
+  kill(pid, SIGINT);
+  const cli::Ended ended = cli::wait(pid);
+  ASSERT_TRUE(ended.exited) << "killed by signal " << ended.code << " instead of stopping";
+  EXPECT_EQ(ended.code, 130) << cli::readFile(cut + ".log");
+  EXPECT_TRUE(contains(cli::readFile(cut + ".log"), "stopped by SIGINT")) << cli::readFile(cut + ".log");
+  ASSERT_EQ(cli::run("coevolve --resume " + cut).code, 0);
+  cli::expectSameFiles(whole, cut);
+}
+
 TEST(CoevolveCli, TimeLimitStopsWithEverythingSavedAndResumeFinishes) {
   const std::string whole = freshDir("time-whole"), cut = freshDir("time-cut");
   const std::string args = kTiny + "--generations 4 ";
