@@ -27,7 +27,7 @@ struct CoevolveOptions {
   long offspring = 6;           // lambda: children per generation
   long particles = 10;          // inner OB-PSO swarm
   long inner_generations = 10;  // inner OB-PSO generations per candidate
-  long min_modules = 2, max_modules = 8;
+  long min_modules = 4, max_modules = 12;
   std::string controller = "wave";  // wave or two-joint-wave
   double seconds = -1;              // episode length; < 0: the module file's
   std::uint64_t seed = 1;
