@@ -182,7 +182,7 @@ TEST(CoevolveCli, BadArgumentsGetOneLineNamingTheOptionAndExitCode2) {
   const std::string dir = freshDir("bad");
   expectUsageError(kTiny + "--controller independent --out " + dir, "--controller independent: allowed wave, two-joint-wave");
   expectUsageError(kBudget + "--min-modules 0 --out " + dir, "--min-modules 0: allowed 1 .. 64");
-  expectUsageError(kBudget + "--max-modules 65 --out " + dir, "--max-modules 65: allowed 2 .. 64");
+  expectUsageError(kBudget + "--max-modules 65 --out " + dir, "--max-modules 65: allowed 4 .. 64");
   expectUsageError(kBudget + "--offspring 0 --out " + dir, "--offspring 0: allowed 1 .. 1000");
   expectUsageError(kTiny + "--threads 0 --out " + dir, "--threads 0: allowed 1 .. 1024");
   expectUsageError(kTiny + "--time-limit 0 --out " + dir, "--time-limit 0.000000: allowed > 0");
