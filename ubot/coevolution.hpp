@@ -25,7 +25,7 @@ struct CoevolveOptions {
   long generations = 20;        // offspring generations after the initial population (generation 0)
   long population = 6;          // mu: configurations kept
   long offspring = 6;           // lambda: children per generation
-  long particles = 10;          // inner OB-PSO swarm
+  long particles = 8;           // inner OB-PSO swarm: 8 fills one block of double lanes
   long inner_generations = 10;  // inner OB-PSO generations per candidate
   long min_modules = 4, max_modules = 12;
   std::string controller = "wave";  // wave or two-joint-wave
