@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -194,6 +195,15 @@ TEST(CoevolveCli, BadArgumentsGetOneLineNamingTheOptionAndExitCode2) {
   expectUsageError("coevolve --resume " + dir + " --particles 7", "--particles 7 conflicts with the run in " + dir);
   expectUsageError("coevolve --resume " + dir + "-none", "no coevolution.json there");
   EXPECT_TRUE(before == cli::filesOf(dir)) << "a refused command must not touch the run";
+  // A damaged state is named, not resumed from.
+  auto state = nlohmann::json::parse(cli::readFile(dir + "/state.json"));
+  state["population"][0]["code"] = "1 0:P10.end>P00.end@0/1 0:P10.end>P00.end@0/1";
+  std::ofstream(dir + "/state.json") << state.dump();
+  expectUsageError("coevolve --resume " + dir, "state.json: candidate " + state["population"][0]["id"].dump() +
+                                                   " breaks this run's rule: candidate: field 'connections[1].a_face': face P10.end of module 0 is "
+                                                   "already used");
+  std::ofstream(dir + "/state.json") << "{";
+  expectUsageError("coevolve --resume " + dir, "state.json");
 }
 
 }  // namespace
