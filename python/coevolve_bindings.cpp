@@ -64,7 +64,7 @@ void bindCoevolution(py::module_& m) {
          std::optional<long> particles, std::optional<long> inner_generations, std::optional<long> min_modules,
          std::optional<long> max_modules, std::optional<std::string> controller, std::optional<double> seconds,
          std::optional<std::uint64_t> seed, std::optional<std::filesystem::path> module_file,
-         std::optional<int> threads, std::optional<double> time_limit) {
+         std::optional<int> threads, std::optional<double> time_limit, std::optional<std::string> engine) {
         ubot::CoevolveOptions o;
         const auto str = [](const std::optional<std::filesystem::path>& p) {
           return p ? std::optional<std::string>(p->string()) : std::nullopt;
@@ -83,6 +83,7 @@ void bindCoevolution(py::module_& m) {
         give(o, seed, o.seed, "seed");
         give(o, str(module_file), o.module_file, "module");
         give(o, threads, o.threads, "threads");
+        give(o, engine, o.engine, "engine");
         if (time_limit && !(*time_limit > 0))
           throw ubot::InputError("time_limit " + std::to_string(*time_limit) + ": allowed > 0 (wall-clock seconds)");
         std::unique_ptr<ubot::Coevolution> co;
@@ -102,7 +103,7 @@ void bindCoevolution(py::module_& m) {
       py::arg("particles") = py::none(), py::arg("inner_generations") = py::none(),
       py::arg("min_modules") = py::none(), py::arg("max_modules") = py::none(), py::arg("controller") = py::none(),
       py::arg("seconds") = py::none(), py::arg("seed") = py::none(), py::arg("module_file") = py::none(),
-      py::arg("threads") = py::none(), py::arg("time_limit") = py::none(), kDoc);
+      py::arg("threads") = py::none(), py::arg("time_limit") = py::none(), py::arg("engine") = py::none(), kDoc);
 }
 
 }  // namespace ubot_python

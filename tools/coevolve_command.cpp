@@ -39,6 +39,10 @@ void addCoevolveCommand(CLI::App& app, CoevolveArguments& a) {
   c->add_option("--seconds", o.seconds, "Episode length in s (default: the module file's, 10)");
   c->add_option("--seed", o.seed, "Seed")->capture_default_str();
   c->add_option("--module", o.module_file, "Module description file (default: ubot/data/ubot-module.json)");
+  c->add_option("--engine", o.engine,
+                "The simulator: ubot, or a reference engine built in (mujoco, bullet), slower; replay the results "
+                "with ubot sim --engine the same")
+      ->capture_default_str();
   c->add_option("--out", o.out, "Directory for the results (created; must not hold a run)");
   c->add_option("--resume", o.resume, "Continue the run in this directory (other options must agree or be left out)");
   c->add_option("--threads", o.threads, "Threads (default: every core); results do not depend on it");
@@ -80,7 +84,7 @@ int runCoevolve(CoevolveArguments& a) {
   std::cerr << "coevolve: " << o.controller << " controller, " << o.min_modules << " .. " << o.max_modules
             << " modules, (" << o.population << " + " << o.offspring << ") x " << o.generations
             << " generations, inner OB-PSO " << o.particles << " particles x " << o.inner_generations
-            << " generations, " << o.seconds << " s episodes; " << co.threads() << " threads -> " << co.dir() << "\n";
+            << " generations, " << o.seconds << " s episodes in " << o.engine << "; " << co.threads() << " threads -> " << co.dir() << "\n";
   if (co.generationsDone() > 0) std::cerr << "coevolve: resuming with " << co.generationsDone() << " generations saved\n";
 
   const auto start = std::chrono::steady_clock::now();

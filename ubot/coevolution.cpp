@@ -13,6 +13,7 @@
 #include "ubot/coevolution_files.hpp"
 #include "ubot/configuration_json.hpp"
 #include "ubot/controller.hpp"
+#include "ubot/episode_engine.hpp"
 #include "ubot/robot.hpp"
 
 #ifndef UBOT_VERSION
@@ -45,7 +46,8 @@ json optionsJson(const CoevolveOptions& o) {
   return {{"generations", o.generations}, {"population", o.population},   {"offspring", o.offspring},
           {"particles", o.particles},     {"inner-generations", o.inner_generations},
           {"min-modules", o.min_modules}, {"max-modules", o.max_modules}, {"controller", o.controller},
-          {"seconds", o.seconds},         {"seed", o.seed},               {"module", o.module_file}};
+          {"seconds", o.seconds},         {"seed", o.seed},               {"module", o.module_file},
+          {"engine", o.engine}};
 }
 
 CoevolveOptions optionsFromJson(const json& j, const std::string& file) {
@@ -62,6 +64,7 @@ CoevolveOptions optionsFromJson(const json& j, const std::string& file) {
     o.seconds = j.at("seconds").get<double>();
     o.seed = j.at("seed").get<std::uint64_t>();
     o.module_file = j.at("module").get<std::string>();
+    o.engine = j.at("engine").get<std::string>();
   } catch (const json::exception& e) {
     bad(file + ": field 'options' is not what ubot coevolve writes: " + e.what());
   }
@@ -143,12 +146,15 @@ Coevolution::Coevolution(const CoevolveOptions& given_options, ControlSearch sea
   settings_ = {o.seconds, module_.sample_period};
   rule_ = {&module_, controller_, static_cast<int>(o.min_modules), static_cast<int>(o.max_modules)};
   {
-    // The gene names of the controller, from any robot it fits.
-    Configuration one = wormConfiguration(module_, 2);
-    for (const GeneRange& g : geneRanges(controller_, buildRobot(module_, one))) gene_names_.push_back(g.name);
+    // The gene names of the controller, from any robot it fits; the engine's
+    // name checked on it.
+    const Robot worm = buildRobot(module_, wormConfiguration(module_, 2));
+    for (const GeneRange& g : geneRanges(controller_, worm)) gene_names_.push_back(g.name);
+    makeEpisodeEngine(o.engine, worm, "--engine");
   }
   search_ = search ? std::move(search)
-                   : psoControlSearch(module_, controller_, settings_, o.seed, o.particles, o.inner_generations);
+                   : psoControlSearch(module_, controller_, settings_, o.seed, o.particles, o.inner_generations,
+                                      o.engine);
   threads_ = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   rng_ = search::Rng(o.seed, 0, search::fnv1a64("coevolve/outer"));
 

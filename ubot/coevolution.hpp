@@ -32,6 +32,7 @@ struct CoevolveOptions {
   double seconds = -1;              // episode length; < 0: the module file's
   std::uint64_t seed = 1;
   std::string module_file;  // "": the default module file
+  std::string engine = "ubot";  // the simulator of every episode: ubot, or a reference engine (mujoco, bullet)
   std::string out, resume;  // a new run's directory, or one to continue
   int threads = 0;          // 0: every core; results do not depend on it
   // Names of the options given (as coevolution.json's "options" keys): on
@@ -118,10 +119,11 @@ class Coevolution {
 };
 
 // The inner search: OB-PSO of `particles` x `generations` on the
-// configuration's fitness oracle, run `id` of the coevolution's seed, its
-// particle 0 placed on the inherited genes.
+// configuration's fitness oracle in `engine` (episode_engine.hpp), run `id`
+// of the coevolution's seed, its particle 0 placed on the inherited genes.
 ControlSearch psoControlSearch(const ModuleDescription& d, ControllerType controller, EpisodeSettings settings,
-                               std::uint64_t seed, long particles, long generations);
+                               std::uint64_t seed, long particles, long generations,
+                               const std::string& engine = "ubot");
 
 // The configuration of a candidate, named coevolved-<id>, as co-evolution
 // writes and simulates it.

@@ -1,6 +1,7 @@
 // The inner search of co-evolution: OB-PSO on one configuration's fitness
 // oracle, its particle 0 started on the parent's best genes.
 #include <limits>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "search/file_io.hpp"
@@ -15,14 +16,23 @@
 namespace ubot {
 
 ControlSearch psoControlSearch(const ModuleDescription& d, ControllerType controller, EpisodeSettings settings,
-                               std::uint64_t seed, long particles, long generations) {
-  return [d, controller, settings, seed, particles, generations](const Configuration& c,
-                                                                  const std::vector<double>& inherited,
-                                                                  std::uint64_t id) {
+                               std::uint64_t seed, long particles, long generations, const std::string& engine) {
+  return [d, controller, settings, seed, particles, generations, engine](const Configuration& c,
+                                                                          const std::vector<double>& inherited,
+                                                                          std::uint64_t id) {
     // Built from the file text: the robot simulated is the one its written
     // configuration file builds for ubot sim (and the file's checks run again).
     const Configuration parsed = parseConfiguration(d, configurationJson(d, c), c.name);
-    const FitnessOracle oracle(buildRobot(d, parsed), controller, settings);
+    Robot robot = buildRobot(d, parsed);
+    std::shared_ptr<const EpisodeEngine> reference;
+    {
+      // A reference engine's model is built one at a time: its loader is not
+      // known to be safe on several threads.
+      static std::mutex building;
+      const std::lock_guard lock(building);
+      reference = makeEpisodeEngine(engine, robot, "--engine");
+    }
+    const FitnessOracle oracle(std::move(robot), controller, settings, std::move(reference));
     OracleProblem problem(oracle, 4);  // behaviour 4, the distance: OB-PSO searches on the objective alone
     search::Config config;
     config.algorithm = search::Algorithm::ob_pso;
