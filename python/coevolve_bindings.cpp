@@ -50,6 +50,7 @@ constexpr const char* kDoc = R"(Co-evolves configurations and their controllers 
 same options (docs/coevolution.md), the same files in `out` and the same bits; or continues the run in
 `resume` (options given again must agree with it). Options left None take the command line's defaults.
 time_limit: wall-clock seconds after which it stops at the end of a generation, everything saved.
+engine: "ubot" (default) or a reference engine ("mujoco", "bullet") for every episode.
 The GIL is released; Ctrl-C stops after the generation in progress, everything saved, and raises
 KeyboardInterrupt. Returns a dict: dir, generations_done, done, gene_names and population (best first:
 rank, id, generation, modules, locomotive_joints, code, genes, distance).)";
