@@ -20,8 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using cli::contains;
 
-const std::string kBudget = "coevolve --population 3 --particles 4 --inner-generations 2 --seconds 1 ";
-const std::string kTiny = kBudget + "--offspring 3 --min-modules 2 --max-modules 5 --seed 2 ";
+const std::string kBudget = "coevolve --population 3 --particles 4 --inner-generations 2 ";
+const std::string kTiny = kBudget + "--seconds 1 --offspring 3 --min-modules 2 --max-modules 5 --seed 2 ";
 
 std::string freshDir(const std::string& name) {
   const std::string dir = std::string(UBOT_BINARY_DIR) + "/coevolve-tests/" + name;
@@ -133,7 +133,7 @@ TEST(CoevolveCli, SameFilesAtOneAndTwoThreads) {
   cli::expectSameFiles(one, two);
   // A negative control: another seed gives other files.
   const std::string other = freshDir("threads-seed");
-  ASSERT_EQ(cli::run(kBudget + "--offspring 3 --min-modules 2 --max-modules 5 --generations 3 --seed 5 --out " + other).code, 0);
+  ASSERT_EQ(cli::run(kBudget + "--seconds 1 --offspring 3 --min-modules 2 --max-modules 5 --generations 3 --seed 5 --out " + other).code, 0);
   EXPECT_NE(cli::readFile(one + "/generations.csv"), cli::readFile(other + "/generations.csv"));
 }
 
@@ -203,6 +203,9 @@ TEST(CoevolveCli, BadArgumentsGetOneLineNamingTheOptionAndExitCode2) {
   expectUsageError(kBudget + "--offspring 0 --out " + dir, "--offspring 0: allowed 1 .. 1000");
   expectUsageError(kTiny + "--threads 0 --out " + dir, "--threads 0: allowed 1 .. 1024");
   expectUsageError(kTiny + "--time-limit 0 --out " + dir, "--time-limit 0.000000: allowed > 0");
+  expectUsageError(kBudget + "--seconds -1 --out " + dir, "--seconds -1.000000: allowed 1.000000");
+  expectUsageError(kBudget + "--seconds nan --out " + dir, "--seconds nan: allowed");
+  expectUsageError(kTiny + "--time-limit nan --out " + dir, "--time-limit nan: allowed > 0");
   expectUsageError(kTiny, "--out DIR is required");
   expectUsageError(kTiny + "--engine bogus --out " + dir, "--engine 'bogus': allowed ubot");
   EXPECT_FALSE(fs::exists(dir)) << "nothing written for bad arguments";
