@@ -11,6 +11,7 @@
 
 #include "test_models.hpp"
 #include "ubot/catalogue.hpp"
+#include "ubot/configuration_json.hpp"
 #include "ubot/controller.hpp"
 #include "ubot/controller_expression.hpp"
 #include "ubot/episode.hpp"
@@ -174,6 +175,16 @@ TEST(ControllerExpression, TextRoundTrips) {
   ASSERT_EQ(a.size(), 2u);
   for (int k = 0; k < 2; ++k) EXPECT_EQ(a[k].hi, b[k].hi);
   EXPECT_EQ(a[1].hi, 1.0 / 3.0);
+}
+
+// What ubot coevolve and ubot.coevolve write reads back with its expression.
+TEST(ControllerExpression, AConfigurationFileKeepsItsExpression) {
+  ubot::Configuration c = ubot::wormConfiguration(desc(), 3);
+  c.controller = ubot::parseController("expr:J00 = p1*sin(w*t + i*p2); p1 in [0, 1/3]; p2 in [-pi, pi] periodic");
+  const ubot::Configuration back = ubot::parseConfiguration(desc(), ubot::configurationJson(desc(), c), "x.json");
+  EXPECT_TRUE(ubot::sameConfiguration(c, back));
+  EXPECT_TRUE(back.controller == c.controller);
+  EXPECT_EQ(back.controller.expression()->genes()[0].hi, 1.0 / 3.0);
 }
 
 TEST(ControllerExpression, BadExpressionsNameTheFaultAndItsCharacter) {
