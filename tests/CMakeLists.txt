@@ -37,7 +37,7 @@ endif()
 # target quick_tests builds just them.
 set(UBOT_QUICK_TESTS test_cli test_evolve_cli test_map_elites_cli test_damaged_files_cli test_write_faults test_divergence_cli
     test_module_file test_configuration test_configuration_cli test_option_ranges_cli
-    test_reproduction_grid test_reproduce_cli)
+    test_reproduction_grid test_reproduce_cli test_controller_expression_cli)
 add_custom_target(quick_tests)
 add_dependencies(quick_tests ubot ubot_write_faults)
 foreach(src IN LISTS UBOT_TEST_SOURCES)
