@@ -110,22 +110,6 @@ TEST(CoevolveCli, BestConfigurationReplaysItsDistanceInSimDrawAndExport) {
   EXPECT_TRUE(fs::exists(dir + "-best.html"));
 }
 
-// Co-evolved in a reference engine, replayed in it: the same distance; in ours another.
-TEST(CoevolveCli, ReferenceEngineRunsReplayInThatEngine) {
-  if (cli::run("sim --robot worm-2 --controller wave --genes 0,0.5,1 --seconds 1 --engine mujoco").code != 0)
-    GTEST_SKIP() << "MuJoCo is not built in";
-  const std::string dir = freshDir("mujoco");
-  ASSERT_EQ(cli::run(kTiny + "--generations 1 --engine mujoco --out " + dir).code, 0);
-  const auto c = cells(lines(dir + "/best.csv")[1]);
-  const std::string replay = "sim --robot " + dir + "/best-001.json --genes " + c[8] + "," + c[9] + "," + c[10] +
-                             " --seconds 1 --json --engine ";
-  const auto mujoco = nlohmann::json::parse(cli::run(replay + "mujoco").out);
-  EXPECT_EQ(mujoco["distance"].get<double>(), std::stod(c[6]));
-  const auto ours = nlohmann::json::parse(cli::run(replay + "ubot").out);
-  EXPECT_NE(ours["distance"].get<double>(), std::stod(c[6]));
-  EXPECT_EQ(nlohmann::json::parse(cli::readFile(dir + "/coevolution.json"))["options"]["engine"], "mujoco");
-}
-
 TEST(CoevolveCli, SameFilesAtOneAndTwoThreads) {
   const std::string one = freshDir("threads-1"), two = freshDir("threads-2");
   ASSERT_EQ(cli::run(kTiny + "--generations 3 --threads 1 --out " + one).code, 0);

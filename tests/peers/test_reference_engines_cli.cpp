@@ -138,6 +138,33 @@ TEST(ReferenceEngines, CrosscheckAgainstMujocoIsTheSimEpisodes) {
   EXPECT_FALSE(contains(text.out, "1. Model identity")) << text.out;
 }
 
+// ubot coevolve in a reference engine: its best configuration replays its
+// recorded distance in that engine (and another in ours); not built, exit 2.
+TEST(ReferenceEngines, CoevolveInAPeerReplaysInThatPeer) {
+  const std::string dir = cli::freshTempDir("ref-coevolve");
+  const cli::Result r = cli::run("coevolve --population 3 --offspring 3 --particles 4 --inner-generations 2 "
+                                 "--seconds 1 --min-modules 2 --max-modules 5 --seed 2 --generations 1 "
+                                 "--engine mujoco --out " + dir);
+  if (!UBOT_HAVE_MUJOCO) {
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_TRUE(contains(r.out, "not built into this ubot")) << r.out;
+    return;
+  }
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::istringstream in(cli::readFile(dir + "/best.csv"));
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::vector<std::string> c;  // rank,id,generation,file,modules,locomotive_joints,distance,code,p1,p2,p3
+  std::stringstream cs(row);
+  for (std::string cell; std::getline(cs, cell, ',');) c.push_back(cell);
+  ASSERT_EQ(c.size(), 11u) << row;
+  const std::string replay = "--robot " + dir + "/best-001.json --seconds 1 --genes=" + c[8] + "," + c[9] + "," + c[10];
+  EXPECT_EQ(simJson(replay + " --engine mujoco")["distance"].get<double>(), std::stod(c[6]));
+  EXPECT_NE(simJson(replay)["distance"].get<double>(), std::stod(c[6]));
+  EXPECT_EQ(nlohmann::json::parse(cli::readFile(dir + "/coevolution.json"))["options"]["engine"], "mujoco");
+}
+
 TEST(ReferenceEngines, BadChoicesGetExitTwo) {
   const std::string sim = "sim --robot worm-4 --controller wave --seconds 1 --genes=-0.3,1.2,0.9 ";
   const cli::Result unknown = cli::run(sim + "--engine ode");
