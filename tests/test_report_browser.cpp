@@ -31,12 +31,15 @@ std::string output(const std::string& cmd) {
   return out;
 }
 
-std::string chromium(const std::string& profile, int width, int height) {
+// `virtual_time`: for DOM reads only. Chromium 156's headless shell never
+// returns from --screenshot under a virtual-time budget; a screenshot is taken
+// after the load event, when the pages have drawn (their scripts are not deferred).
+std::string chromium(const std::string& profile, int width, int height, bool virtual_time) {
   // SwiftShader gives WebGL without a GPU; the sandbox needs a non-root user.
   return "timeout 90 " + std::string(UBOT_CHROMIUM) + " --headless --no-sandbox --use-angle=swiftshader "
          "--enable-unsafe-swiftshader --hide-scrollbars --no-first-run --user-data-dir=" + profile +
          " --window-size=" + std::to_string(width) + "," + std::to_string(height) +
-         " --virtual-time-budget=" + std::to_string(kVirtualMs);
+         (virtual_time ? " --virtual-time-budget=" + std::to_string(kVirtualMs) : "");
 }
 
 struct Body {
@@ -59,7 +62,7 @@ std::string attribute(const std::string& tag, const std::string& name) {
 }
 
 Body renderedBody(const std::string& url, const std::string& profile, int width, int height) {
-  const std::string dom = output(chromium(profile, width, height) + " --dump-dom '" + url + "'");
+  const std::string dom = output(chromium(profile, width, height, true) + " --dump-dom '" + url + "'");
   Body b;
   const std::size_t open = dom.find("<body");
   const std::size_t close = open == std::string::npos ? open : dom.find('>', open);
@@ -117,7 +120,7 @@ void expectDrawn(const std::string& page, const std::string& dir, int width, int
   fs::create_directories(dir);
   const std::string png = dir + "/" + fs::path(page).stem().string() + ".png";
   fs::remove(png);
-  output(chromium(dir + "/profile-shot", width, height) + " --screenshot=" + png + " '" + url + "#t=1'");
+  output(chromium(dir + "/profile-shot", width, height, false) + " --screenshot=" + png + " '" + url + "#t=1'");
   const Image im = readPng(png);
   ASSERT_EQ(im.width, width) << png;
   int bottom = 0;
