@@ -5,6 +5,7 @@
 if(UBOT_HAVE_BULLET)
   add_library(ubot_validation
     crosscheck_kinematics.cpp
+    free_flight_exact.cpp
     crosscheck_contacts.cpp
     crosscheck_gaits.cpp
     divergence.cpp

@@ -49,12 +49,20 @@ struct FreeFlightResult {
   // Largest angular momentum about the COM over time (kg m^2/s); exactly 0 in
   // the continuous problem (released at rest, uniform gravity).
   double ours_momentum = 0, bullet_momentum = 0;
+  // Against the continuous answer (free_flight_exact.hpp) at its samples, when given one.
+  bool has_exact = false;
+  FreeFlightDiff ours_exact, bullet_exact;
 };
+struct ExactFlight;
 FreeFlightResult checkFreeFlight(const ubot::Robot& r, const ubot::Controller& c, const std::vector<double>& genes,
                                  double dt, double seconds, const BulletSettings& bs = {}, bool gravity = true,
-                                 bool fixed_base = false);
+                                 bool fixed_base = false, const ExactFlight* exact = nullptr);
+// The robot and start of scenario 2: no ground or self-contacts, released at rest 1 m up.
+ubot::Robot freeFlightRobot(const ubot::Robot& r, double dt, bool gravity, bool fixed_base);
+engine::RobotState freeFlightStart(const ubot::Robot& r);
 // Genes for scenario 2: from the spec's ranges but |offset| + amplitude <= 1 rad,
-// so that no joint limit acts.
+// so that the targets stay clear of the limits (a saturated servo can still be
+// dragged to one: the two-joint wave of seed 1 reaches -90 deg at 0.47 s).
 std::vector<double> freeFlightGenes(const ubot::Controller& c, const ubot::Robot& r, std::uint64_t seed);
 
 // 3. One box on the ground against the analytic answers.

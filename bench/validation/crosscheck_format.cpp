@@ -59,7 +59,11 @@ std::string contactFreeText(const ContactFreeReport& cf, double dt) {
       {"base position, Bullet one step behind (m)", [](const FreeFlightResult& r) { return r.shifted.base_position; }},
       {"base rotation, Bullet one step behind (rad)", [](const FreeFlightResult& r) { return r.shifted.base_rotation; }},
       {"|angular momentum about COM|, ours (kg m2/s)", [](const FreeFlightResult& r) { return r.ours_momentum; }},
-      {"|angular momentum about COM|, Bullet", [](const FreeFlightResult& r) { return r.bullet_momentum; }}};
+      {"|angular momentum about COM|, Bullet", [](const FreeFlightResult& r) { return r.bullet_momentum; }},
+      {"joints, ours vs the continuous answer (rad)", [](const FreeFlightResult& r) { return r.ours_exact.joint; }},
+      {"joints, Bullet vs the continuous answer (rad)", [](const FreeFlightResult& r) { return r.bullet_exact.joint; }},
+      {"base rotation, ours vs the continuous answer", [](const FreeFlightResult& r) { return r.ours_exact.base_rotation; }},
+      {"base rotation, Bullet vs the continuous answer", [](const FreeFlightResult& r) { return r.bullet_exact.base_rotation; }}};
   for (const auto& [name, get] : rows) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "   %-46s", name);
@@ -67,6 +71,13 @@ std::string contactFreeText(const ContactFreeReport& cf, double dt) {
     for (const auto& r : rs) txt << fmt("%12.2e", get(r));
     txt << "\n";
   }
+  txt << "   the continuous answer: the same ABA with continuous targets, RK4 at h = " << fmt("%.0e", cf.exact.h)
+      << " s, its own joint error (h against 2 h) " << fmt("%.1e", cf.exact.joint_error) << " rad; it has no joint limits,\n"
+      << "   so it is compared "
+      << (cf.exact.within_limits == static_cast<long>(cf.exact.states.size())
+              ? std::string("over the whole flight (no joint leaves its range)")
+              : "until a joint leaves its range, t = " + fmt("%.3f", cf.exact.within_limits * cf.exact.sample) + " s")
+      << "\n";
   txt << "   order of convergence of the same-step joint difference:";
   for (std::size_t k = 1; k < rs.size(); ++k)
     txt << fmt(" %.2f", std::log10(rs[k - 1].same_time.joint / rs[k].same_time.joint));
@@ -151,10 +162,18 @@ nlohmann::json contactFreeJson(const ContactFreeReport& cf, double dt) {
                                    {"base_rotation", r.same_time.base_rotation}}},
                     {"shifted", {{"joint", r.shifted.joint}, {"base_position", r.shifted.base_position},
                                  {"base_rotation", r.shifted.base_rotation}}},
-                    {"angular_momentum_about_com", {{"ours", r.ours_momentum}, {"bullet", r.bullet_momentum}}}});
+                    {"angular_momentum_about_com", {{"ours", r.ours_momentum}, {"bullet", r.bullet_momentum}}},
+                    {"ours_vs_continuous", {{"joint", r.ours_exact.joint}, {"base_position", r.ours_exact.base_position},
+                                            {"base_rotation", r.ours_exact.base_rotation}}},
+                    {"bullet_vs_continuous", {{"joint", r.bullet_exact.joint},
+                                              {"base_position", r.bullet_exact.base_position},
+                                              {"base_rotation", r.bullet_exact.base_rotation}}}});
   const FreeFlightResult& zero_g = cf.gravity_off;
   return {{"genes", cf.genes},
           {"seconds", cf.seconds},
+          {"continuous",
+           {{"rk4_step", cf.exact.h}, {"sample", cf.exact.sample}, {"joint_error", cf.exact.joint_error},
+            {"compared_until", cf.exact.within_limits * cf.exact.sample}}},
           {"runs", rows},
           {"gravity_off", {{"dt", dt},
                            {"shifted_joint", zero_g.shifted.joint},

@@ -8,6 +8,7 @@
 #include "crosscheck.hpp"
 #include "engine/robot_kinematics.hpp"
 #include "engine/step.hpp"
+#include "free_flight_exact.hpp"
 
 namespace validation {
 
@@ -101,18 +102,28 @@ double momentumAboutCom(const engine::RobotKinematics& ws) {
 
 }  // namespace
 
-FreeFlightResult checkFreeFlight(const ubot::Robot& r, const ubot::Controller& c, const std::vector<double>& genes,
-                                 double dt, double seconds, const BulletSettings& bs, bool gravity,
-                                 bool fixed_base) {
+ubot::Robot freeFlightRobot(const ubot::Robot& r, double dt, bool gravity, bool fixed_base) {
   ubot::Robot free = r;
   free.model.options.fixed_base = fixed_base;
   free.model.options.ground = false;
   if (!gravity) free.model.options.gravity = Vec3::Zero();
   free.model.box_pairs.clear();
   free.model.options.dt = dt;
-  const engine::Model& m = free.model;
+  return free;
+}
+
+engine::RobotState freeFlightStart(const ubot::Robot& r) {
   engine::RobotState s0 = r.rest;
   s0.p.z() += 1.0;
+  return s0;
+}
+
+FreeFlightResult checkFreeFlight(const ubot::Robot& r, const ubot::Controller& c, const std::vector<double>& genes,
+                                 double dt, double seconds, const BulletSettings& bs, bool gravity,
+                                 bool fixed_base, const ExactFlight* exact) {
+  const ubot::Robot free = freeFlightRobot(r, dt, gravity, fixed_base);
+  const engine::Model& m = free.model;
+  const engine::RobotState s0 = freeFlightStart(r);
 
   engine::BatchState ours(m, 1);
   ours.set(m, 0, s0);
@@ -126,6 +137,8 @@ FreeFlightResult checkFreeFlight(const ubot::Robot& r, const ubot::Controller& c
   out.seconds = seconds;
   std::vector<double> targets(m.numJoints());
   const long steps = std::lround(seconds / dt);
+  const long per_sample = exact ? std::lround(exact->sample / dt) : 0;
+  out.has_exact = exact != nullptr;
   ubot::ControllerTargets controller(c, free);
   for (long k = 1; k <= steps; ++k) {
     controller(genes.data(), (k - 1) * dt, targets.data());
@@ -136,6 +149,12 @@ FreeFlightResult checkFreeFlight(const ubot::Robot& r, const ubot::Controller& c
     accumulate(out.same_time, a, b);
     accumulate(out.shifted, a, bullet_before);
     bullet_before = b;
+    // The continuous answer has no joint limits: compared until its joints reach one.
+    if (exact && k % per_sample == 0 && k / per_sample <= exact->within_limits) {
+      const engine::RobotState& e = exact->states[k / per_sample - 1];
+      accumulate(out.ours_exact, a, e);
+      accumulate(out.bullet_exact, b, e);
+    }
     ws.compute(a);
     out.ours_momentum = std::max(out.ours_momentum, momentumAboutCom(ws));
     ws.compute(b);

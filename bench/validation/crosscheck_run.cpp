@@ -63,8 +63,11 @@ ContactFreeReport contactFree(const Setup& s, std::uint64_t seed, const BulletSe
   const double dt = s.robot.model.options.dt;
   ContactFreeReport out;
   out.genes = freeFlightGenes(s.controller, s.robot, seed);
+  // Which limit is the problem's, where the two engines converge to different ones.
+  out.exact = exactFreeFlight(freeFlightRobot(s.robot, dt, true, false), s.controller, out.genes,
+                              freeFlightStart(s.robot), dt / 10, dt, out.seconds);
   for (double h : {dt, dt / 10, dt / 100})
-    out.runs.push_back(checkFreeFlight(s.robot, s.controller, out.genes, h, out.seconds, bs));
+    out.runs.push_back(checkFreeFlight(s.robot, s.controller, out.genes, h, out.seconds, bs, true, false, &out.exact));
   // Without gravity the robot has no linear momentum: this separates the
   // drift of each integrator's angular momentum about the COM from the rest.
   out.gravity_off = checkFreeFlight(s.robot, s.controller, out.genes, dt, out.seconds, bs, false);

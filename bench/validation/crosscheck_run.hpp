@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "crosscheck.hpp"
+#include "free_flight_exact.hpp"
 #include "crosscheck_options.hpp"
 #include "divergence.hpp"
 
@@ -32,6 +33,7 @@ struct ContactFreeReport {
   std::vector<FreeFlightResult> runs;    // at dt, dt / 10, dt / 100
   FreeFlightResult gravity_off;          // at dt: separates the drift of angular momentum
   FreeFlightResult root_held;            // at dt, gravity off: the joint dynamics alone
+  ExactFlight exact;                     // the continuous answer, RK4 at dt / 10, sampled every dt
   double wall_seconds = 0;
 };
 

@@ -18,6 +18,7 @@
 #include "bench/validation/crosscheck.hpp"
 #include "bench/validation/crosscheck_format.hpp"
 #include "bench/validation/crosscheck_run.hpp"
+#include "bench/validation/free_flight_exact.hpp"
 #include "engine/model_builder.hpp"
 #include "ubot/module_description.hpp"
 #include "ubot/robot.hpp"
@@ -129,6 +130,55 @@ TEST(Crosscheck, Worm2ContactFreeAgreesAndConvergesAtFirstOrder) {
     EXPECT_GT(big / small, 9.0);
     EXPECT_LT(big / small, 11.0);
   }
+}
+
+// The continuous answer (RK4 at 1e-4 s on the same ABA, continuous targets):
+// each engine approaches it at first order, until a joint reaches a limit,
+// which the continuous answer does not have (measured on worm-8, two-joint
+// wave of seed 1, dt = 1e-5: ours 2.3e-5 rad, Bullet 1.8e-4).
+TEST(Crosscheck, Worm8FreeFlightConvergesToTheContinuousAnswerAtFirstOrder) {
+  const ubot::Robot r = ubot::buildWorm(module(), 8);
+  const ubot::Controller c = ubot::ControllerType::TwoJointWave;
+  const std::vector<double> genes = validation::freeFlightGenes(c, r, 1);
+  const validation::ExactFlight exact = validation::exactFreeFlight(validation::freeFlightRobot(r, 1e-3, true, false),
+                                                                    c, genes, validation::freeFlightStart(r), 1e-4,
+                                                                    1e-3, 1.0);
+  // A joint is dragged out of its range before 1 s: 0.46 s (the explanation of the stall below).
+  EXPECT_GT(exact.within_limits, 300);
+  EXPECT_LT(exact.within_limits, 1000);
+  const auto a = validation::checkFreeFlight(r, c, genes, 1e-3, 1.0, {}, true, false, &exact);
+  const auto b = validation::checkFreeFlight(r, c, genes, 1e-4, 1.0, {}, true, false, &exact);
+  EXPECT_LT(exact.joint_error, 1e-2 * b.ours_exact.joint);  // RK4's own error is far below what it measures
+  for (auto [big, small] : {std::pair{a.ours_exact.joint, b.ours_exact.joint},
+                            std::pair{a.bullet_exact.joint, b.bullet_exact.joint},
+                            std::pair{a.ours_exact.base_rotation, b.ours_exact.base_rotation},
+                            std::pair{a.bullet_exact.base_rotation, b.bullet_exact.base_rotation}}) {
+    EXPECT_GT(big / small, 8.0);
+    EXPECT_LT(big / small, 12.0);
+  }
+  EXPECT_LT(b.ours_exact.joint, b.bullet_exact.joint);
+}
+
+// The two-joint wave's contact-free difference stalls at 1.4e-3 rad as dt
+// falls from 1e-4 to 1e-5 because a joint reaches its limit (a stiff
+// spring-damper in ours, a rigid constraint in Bullet: two models, one
+// answer each as dt -> 0). With the limits out of reach it falls 10x.
+TEST(Crosscheck, Worm8TwoJointStallIsTheJointLimit) {
+  const ubot::Controller c = ubot::ControllerType::TwoJointWave;
+  ubot::Robot spec = ubot::buildWorm(module(), 8);
+  const std::vector<double> genes = validation::freeFlightGenes(c, spec, 1);
+  ubot::Robot wide = spec;
+  for (int j = 0; j < wide.model.numJoints(); ++j) {
+    wide.model.q_min[j] = -170 * std::numbers::pi / 180;
+    wide.model.q_max[j] = 170 * std::numbers::pi / 180;
+  }
+  const double stalled = validation::checkFreeFlight(spec, c, genes, 1e-4, 1.0).same_time.joint /
+                         validation::checkFreeFlight(spec, c, genes, 1e-5, 1.0).same_time.joint;
+  const double free = validation::checkFreeFlight(wide, c, genes, 1e-4, 1.0).same_time.joint /
+                      validation::checkFreeFlight(wide, c, genes, 1e-5, 1.0).same_time.joint;
+  EXPECT_LT(stalled, 3.0);  // measured 1.65
+  EXPECT_GT(free, 8.0);     // measured 9.7
+  EXPECT_LT(free, 12.0);
 }
 
 // With the root held and no gravity, only the joint dynamics are left: the
