@@ -132,7 +132,13 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       const Lanes limit = cp.ground_friction * lanes::min(w.ground_force[slot], fn);
       const Lanes speed = norm(vt);
       const Mask moving = touching && speed > 0.0;
-      const V3 ft_slide = select(moving, (-limit / select(moving, speed, Lanes(1.0))) * vt, zero3());
+      // A vertex whose stick broke in this step slides against the force that
+      // broke it (the impending slip), not against its slip velocity, which
+      // is round-off for one that was at rest (docs/engine.md, "Friction").
+      const Lanes onset = norm(gp.onset);
+      const Mask breaks = gp.must_slide && touching && onset > 0.0 && Mask(o.slip_onset_breaking_force);
+      const V3 ft_slide = select(breaks, (limit / select(breaks, onset, Lanes(1.0))) * gp.onset,
+                                 select(moving, (-limit / select(moving, speed, Lanes(1.0))) * vt, zero3()));
       const V3 ft = select(sticking, ft_stick, select(touching, ft_slide, zero3()));
       gp.touching = touching;
       gp.sticking = sticking;
@@ -186,6 +192,7 @@ Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
       if (stdx::any_of(beyond)) w.slipped[i] = 1;
       gp.must_slide = gp.must_slide || beyond;
       ft = select(beyond, (limit / select(beyond, size, Lanes(1.0))) * ft, ft);
+      gp.onset = select(beyond, ft, gp.onset);
       const Mask sticks = gp.sticking && !beyond;
       if (!commit) continue;
       // A sliding anchor remembers the friction's direction.

@@ -11,6 +11,7 @@ BlockWorkspaceT<L>::BlockWorkspaceT(const Model& m)
   for (GroundPoint& gp : ground_points) {
     gp.touching = gp.sticking = gp.must_slide = Mask(false);
     gp.fn = 0.0;
+    for (int k = 0; k < 3; ++k) gp.onset.e[k] = 0.0;
   }
 }
 

@@ -59,6 +59,7 @@ struct BlockWorkspaceT : TreeData<L> {
   struct GroundPoint {
     Mask touching, sticking, must_slide;
     V3 x, on_plane, anchor, ft;  // point in L; projection, anchor as `anchor`; explicit friction
+    V3 onset;                    // the friction on the cone when its stick broke (blockFinishGroundContacts)
     L fn;                       // explicit normal force
   };
   std::vector<V3> anchor;

@@ -57,6 +57,11 @@ struct Options {
   // momentum about the COM under gravity; false: the plain step, as before
   // (docs/engine.md, "Momentum"; experiments recorded before it resume with it).
   bool com_follows_momentum = true;
+  // A vertex whose stick breaks slides, in that step, against the force that
+  // broke it (true), or against its slip velocity, round-off at rest (false:
+  // as before; docs/engine.md, "Box-ground"; experiments recorded before it
+  // resume with it).
+  bool slip_onset_breaking_force = true;
   Precision precision = Precision::Double;
 };
 

@@ -302,13 +302,16 @@ TEST(StatsCli, ComparesTwoExperimentsOnTheTerminalAndInCsv) {
 
 namespace {
 
-// The default module file with engine.root_step set to `step`, written into dir.
-std::string moduleWithRootStep(const std::string& dir, const std::string& step) {
+// The default module file with engine.`key` set to `value`, written beside dir.
+std::string moduleWithEngine(const std::string& dir, const std::string& key, const std::string& value) {
   nlohmann::json m = readJson(std::string(UBOT_DATA_DIR) + "/ubot-module.json");
-  m["engine"]["root_step"] = step;
-  const std::string path = dir + "-module-" + step + ".json";
+  m["engine"][key] = value;
+  const std::string path = dir + "-module-" + value + ".json";
   std::ofstream(path) << m.dump(2);
   return path;
+}
+std::string moduleWithRootStep(const std::string& dir, const std::string& step) {
+  return moduleWithEngine(dir, "root_step", step);
 }
 
 }  // namespace
@@ -338,4 +341,30 @@ TEST(EvolveCli, ExperimentsFromBeforeTheComStepResumeWithThePlainStep) {
   expectUsageError(args + "--module " + moduleWithRootStep(freshDir("root-bad"), "bogus") + " --out " +
                        freshDir("root-bad"),
                    "unknown root step 'bogus'; allowed: com-follows-momentum, plain");
+}
+
+// The same for the slip onset: an experiment recorded before it (no
+// episode.slip_onset) resumes with the slip-velocity onset.
+TEST(EvolveCli, ExperimentsFromBeforeTheSlipOnsetResumeWithTheOldOnset) {
+  const std::string now = freshDir("onset-now"), old = freshDir("onset-old"), before = freshDir("onset-before");
+  const std::string args = kTiny + "--algorithm ob-pso --generations 3 --runs 1 ";
+  ASSERT_EQ(cli::run(args + "--out " + now).code, 0);
+  EXPECT_EQ(readJson(now + "/experiment.json")["episode"]["slip_onset"], "breaking-force");
+  ASSERT_EQ(cli::run(args + "--module " + moduleWithEngine(before, "slip_onset", "slip-velocity") + " --out " + before)
+                .code,
+            0);
+  EXPECT_FALSE(readJson(before + "/experiment.json")["episode"].contains("slip_onset"));
+  EXPECT_NE(cli::readFile(now + "/run-000-results.csv"), cli::readFile(before + "/run-000-results.csv"));
+  ASSERT_EQ(cli::run(args + "--out " + old).code, 0);
+  nlohmann::json record = readJson(old + "/experiment.json");
+  record["episode"].erase("slip_onset");
+  std::ofstream(old + "/experiment.json") << record.dump(2);
+  for (const auto& f : fs::directory_iterator(old))
+    if (f.path().filename().string().rfind("run-000-", 0) == 0) fs::remove(f.path());
+  const cli::Result r = cli::run("evolve --resume " + old);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(cli::readFile(old + "/run-000-results.csv"), cli::readFile(before + "/run-000-results.csv"));
+  expectUsageError(args + "--module " + moduleWithEngine(freshDir("onset-bad"), "slip_onset", "bogus") + " --out " +
+                       freshDir("onset-bad"),
+                   "unknown slip onset 'bogus'; allowed: breaking-force, slip-velocity");
 }

@@ -41,6 +41,8 @@ struct EvolveOptions {
   // COM-following root step (its record has no episode.root_step), so that it
   // goes on with the plain step and the bits it began with.
   bool plain_root_step = false;
+  // The same for the slip onset against the breaking force (no episode.slip_onset).
+  bool slip_velocity_onset = false;
   std::string out;                // a new experiment's directory
   std::string resume;             // or the directory of one to continue
   int threads = 0;                // 0: every core
