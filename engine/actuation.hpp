@@ -23,6 +23,16 @@ T servoTorque(const ServoParams& s, const T& target, const T& q, const T& qd) {
   return min(max(pd, lower), upper);  // lower <= 0 <= upper
 }
 
+// Joint j's servo driving it toward `target`, clamped to the joint's range
+// (a servo is never asked past a limit); 0 for a joint without a servo.
+template <class T>
+T jointServoTorque(const Model& m, int j, const T& target, const T& q, const T& qd) {
+  using std::max;
+  using std::min;
+  if (!m.servo[j].enabled) return T(0.0);
+  return servoTorque(m.servo[j], min(max(target, T(m.q_min[j])), T(m.q_max[j])), q, qd);
+}
+
 // Joint limit as a one-sided spring-damper integrated implicitly (backward
 // Euler in the joint coordinate): returns the explicit part of the torque and
 // sets `implicit` to the h*c + h^2*k that the ABA adds to D (docs/engine.md).

@@ -9,10 +9,7 @@ using namespace lanes;
 void blockJointTorques(const Model& m, BlockWorkspace& w) {
   for (int j = 0; j < m.numJoints(); ++j) {
     Lanes tau = w.torque_input[j];
-    if (m.servo[j].enabled) {
-      const Lanes target = lanes::min(lanes::max(w.target[j], Lanes(m.q_min[j])), Lanes(m.q_max[j]));
-      tau += servoTorque(m.servo[j], target, w.q[j], w.qd[j]);
-    }
+    if (m.servo[j].enabled) tau += jointServoTorque(m, j, w.target[j], w.q[j], w.qd[j]);
     w.tau[j] = tau + limitTorque(m.options, m.q_min[j], m.q_max[j], w.q[j], w.qd[j], w.limit_force[j], w.implicit[j]);
   }
 }

@@ -314,6 +314,15 @@ std::string moduleWithRootStep(const std::string& dir, const std::string& step) 
   return moduleWithEngine(dir, "root_step", step);
 }
 
+// Makes dir's experiment one recorded before episode.`key` existed, its run not begun.
+void recordFromBefore(const std::string& dir, const std::string& key) {
+  nlohmann::json record = readJson(dir + "/experiment.json");
+  record["episode"].erase(key);
+  std::ofstream(dir + "/experiment.json") << record.dump(2);
+  for (const auto& f : fs::directory_iterator(dir))
+    if (f.path().filename().string().rfind("run-000-", 0) == 0) fs::remove(f.path());
+}
+
 }  // namespace
 
 // An experiment recorded before the COM-following root step (no
@@ -329,11 +338,7 @@ TEST(EvolveCli, ExperimentsFromBeforeTheComStepResumeWithThePlainStep) {
   EXPECT_NE(cli::readFile(now + "/run-000-results.csv"), cli::readFile(plain + "/run-000-results.csv"));
   // An old record: a new experiment's with the field taken out, its run not begun.
   ASSERT_EQ(cli::run(args + "--out " + old).code, 0);
-  nlohmann::json record = readJson(old + "/experiment.json");
-  record["episode"].erase("root_step");
-  std::ofstream(old + "/experiment.json") << record.dump(2);
-  for (const auto& f : fs::directory_iterator(old))
-    if (f.path().filename().string().rfind("run-000-", 0) == 0) fs::remove(f.path());
+  recordFromBefore(old, "root_step");
   const cli::Result r = cli::run("evolve --resume " + old);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(cli::readFile(old + "/run-000-results.csv"), cli::readFile(plain + "/run-000-results.csv"));
@@ -356,11 +361,7 @@ TEST(EvolveCli, ExperimentsFromBeforeTheSlipOnsetResumeWithTheOldOnset) {
   EXPECT_FALSE(readJson(before + "/experiment.json")["episode"].contains("slip_onset"));
   EXPECT_NE(cli::readFile(now + "/run-000-results.csv"), cli::readFile(before + "/run-000-results.csv"));
   ASSERT_EQ(cli::run(args + "--out " + old).code, 0);
-  nlohmann::json record = readJson(old + "/experiment.json");
-  record["episode"].erase("slip_onset");
-  std::ofstream(old + "/experiment.json") << record.dump(2);
-  for (const auto& f : fs::directory_iterator(old))
-    if (f.path().filename().string().rfind("run-000-", 0) == 0) fs::remove(f.path());
+  recordFromBefore(old, "slip_onset");
   const cli::Result r = cli::run("evolve --resume " + old);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(cli::readFile(old + "/run-000-results.csv"), cli::readFile(before + "/run-000-results.csv"));

@@ -267,10 +267,8 @@ engine::RobotState BulletModel::state() const {
 void BulletModel::step(const double* targets) {
   btMultiBody& mb = *bt_->body;
   for (int j = 0; j < model_.numJoints(); ++j) {
-    const engine::ServoParams& sv = model_.servo[j];
-    if (!sv.enabled) continue;
-    const double target = std::clamp(targets[j], model_.q_min[j], model_.q_max[j]);
-    mb.addJointTorque(j, engine::servoTorque(sv, target, mb.getJointPos(j), mb.getJointVel(j)));
+    if (!model_.servo[j].enabled) continue;
+    mb.addJointTorque(j, engine::jointServoTorque(model_, j, targets[j], mb.getJointPos(j), mb.getJointVel(j)));
   }
   // maxSubSteps = 0: exactly one internal step of dt (no accumulator, no interpolation).
   bt_->world.stepSimulation(model_.options.dt, 0, model_.options.dt);

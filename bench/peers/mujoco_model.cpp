@@ -104,11 +104,9 @@ MujocoRobot::~MujocoRobot() {
 void MujocoRobot::step(const double* targets) {
   const engine::Model& em = m_.model();
   for (int j = 0; j < em.numJoints(); ++j) {
-    const engine::ServoParams& sv = em.servo[j];
-    if (!sv.enabled) continue;
-    const double target = std::clamp(targets[j], em.q_min[j], em.q_max[j]);
+    if (!em.servo[j].enabled) continue;
     d_->qfrc_applied[m_.dofOf(j)] =
-        engine::servoTorque(sv, target, d_->qpos[m_.qposOf(j)], d_->qvel[m_.dofOf(j)]);
+        engine::jointServoTorque(em, j, targets[j], d_->qpos[m_.qposOf(j)], d_->qvel[m_.dofOf(j)]);
   }
   mj_step(m_.get(), d_);
 }

@@ -50,7 +50,6 @@ struct FreeFlightResult {
   // the continuous problem (released at rest, uniform gravity).
   double ours_momentum = 0, bullet_momentum = 0;
   // Against the continuous answer (free_flight_exact.hpp) at its samples, when given one.
-  bool has_exact = false;
   FreeFlightDiff ours_exact, bullet_exact;
 };
 struct ExactFlight;

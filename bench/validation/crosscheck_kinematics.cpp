@@ -138,7 +138,6 @@ FreeFlightResult checkFreeFlight(const ubot::Robot& r, const ubot::Controller& c
   std::vector<double> targets(m.numJoints());
   const long steps = std::lround(seconds / dt);
   const long per_sample = exact ? std::lround(exact->sample / dt) : 0;
-  out.has_exact = exact != nullptr;
   ubot::ControllerTargets controller(c, free);
   for (long k = 1; k <= steps; ++k) {
     controller(genes.data(), (k - 1) * dt, targets.data());

@@ -60,11 +60,7 @@ class Rhs {
     controller_(genes_.data(), time, targets_.data());
     for (int j = 0; j < n; ++j) {
       // As the step's joint torques, without the limits: scenario 2's genes keep the joints inside them.
-      t_.tau[j] = 0.0;
-      if (m_.servo[j].enabled) {
-        const double target = std::clamp(targets_[j], m_.q_min[j], m_.q_max[j]);
-        t_.tau[j] = engine::servoTorque(m_.servo[j], target, s.q[j], s.qd[j]);
-      }
+      t_.tau[j] = engine::jointServoTorque(m_, j, targets_[j], s.q[j], s.qd[j]);
       t_.implicit[j] = 0.0;
     }
     for (int i = 0; i < m_.numBodies(); ++i) t_.has_implicit[i] = 0;
