@@ -76,7 +76,7 @@ void BM_GroundContacts(benchmark::State& st) {
 }
 void BM_GroundFinish(benchmark::State& st) {
   runPart(st, [](const engine::Model& m, BlockWorkspace& w) {
-    benchmark::DoNotOptimize(engine::blockFinishGroundContacts(m, w, false));
+    benchmark::DoNotOptimize(engine::blockFinishGroundContacts(m, w, false).slips);
   });
 }
 void BM_BoxBoxDetection(benchmark::State& st) {

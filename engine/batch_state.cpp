@@ -85,6 +85,7 @@ PassCounts passCounts(const BatchState& s) {
     sum.slips += c.slips;
     sum.limits += c.limits;
     sum.pushes += c.pushes;
+    sum.normals += c.normals;
     sum.lanes_needing += c.lanes_needing;
   };
   for (const auto& w : s.scratch) add(w.pass_counts);

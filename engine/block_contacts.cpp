@@ -39,6 +39,8 @@ void clearPoint(BlockWorkspace::GroundPoint& gp) {
   gp.touching = Mask(false);
   gp.sticking = Mask(false);
   gp.must_slide = Mask(false);
+  gp.redone = Mask(false);
+  gp.slipping = Mask(false);
   gp.fn = 0.0;
   gp.ft = zero3();
 }
@@ -128,8 +130,10 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       const V3 ft_stick = -cp.tangent_stiffness * tangential(n, on_plane - anchor) -
                           Lanes(cp.tangent_damping + h * cp.tangent_stiffness) * vt;
       // Sliding: Coulomb against the slip with the last step's normal force
-      // (capped by this step's explicit one as the vertex lifts off).
-      const Lanes limit = cp.ground_friction * lanes::min(w.ground_force[slot], fn);
+      // (capped by this step's explicit one as the vertex lifts off), or with
+      // this step's once a corrective pass has found it.
+      const Lanes n_used = select(gp.redone, gp.n_step, lanes::min(w.ground_force[slot], fn));
+      const Lanes limit = cp.ground_friction * n_used;
       const Lanes speed = norm(vt);
       const Mask moving = touching && speed > 0.0;
       // A vertex whose stick broke in this step slides against the force that
@@ -147,6 +151,8 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       gp.anchor = anchor;
       gp.fn = onlyWhere(touching, fn);
       gp.ft = ft;
+      gp.n_used = n_used;
+      gp.slipping = touching && !sticking && speed >= cp.stick_speed;
       if (stdx::none_of(touching)) continue;
       count += maskToLanes(touching);
       const V6 f = pointForce(x, gp.fn * nb + ft);
@@ -157,14 +163,15 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
   }
 }
 
-Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
+GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
   const Options& o = m.options;
   const ContactParams& cp = o.contact;
   const double h = o.dt;
   const Vec3 n = o.ground_normal;
   const double imp_n = h * cp.damping + h * h * cp.stiffness;
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
-  Mask violations(false);
+  const bool this_step = o.sliding_friction_this_step;
+  Mask violations(false), normals(false);
   if (!commit) std::fill(w.slipped.begin(), w.slipped.end(), 0);
   for (int b = 0; b < m.numBoxes(); ++b) {
     const int i = m.boxes[b].body;
@@ -176,6 +183,7 @@ Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
           w.ground_mode[slot] = kFree;
           w.ground_force[slot] = 0.0;
           gp.must_slide = Mask(false);
+          gp.redone = Mask(false);
         }
         continue;
       }
@@ -194,6 +202,24 @@ Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
       ft = select(beyond, (limit / select(beyond, size, Lanes(1.0))) * ft, ft);
       gp.onset = select(beyond, ft, gp.onset);
       const Mask sticks = gp.sticking && !beyond;
+      if (!commit && this_step) {
+        // Coulomb with this step's normal force: a sliding vertex whose
+        // normal force came out off the one its friction used is redone with
+        // it, once per step (so no iteration can run away where friction
+        // presses a box harder into the ground). Not yet one whose stick
+        // broke: its normal force here is that of the stick's far larger
+        // friction; the pass that slides it gives the one to use. Nor one
+        // slower than stick_speed, which sticks next step: at rest (landing)
+        // its slip's direction is round-off's.
+        const Mask sliding = gp.slipping && !gp.redone;
+        const Mask off = sliding && lanes::abs(fn - gp.n_used) > cp.normal_redo * lanes::max(fn, gp.n_used);
+        if (stdx::any_of(off)) {
+          w.slipped[i] = 1;
+          normals = normals || off;
+          gp.redone = gp.redone || off;
+          gp.n_step = select(off, fn, gp.n_step);
+        }
+      }
       if (!commit) continue;
       // A sliding anchor remembers the friction's direction.
       const V3 anchor = select(sticks, gp.anchor, gp.on_plane + (1.0 / cp.tangent_stiffness) * ft);
@@ -201,9 +227,10 @@ Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
       w.ground_mode[slot] = select(sticks, Lanes(kSticking), onlyWhere(gp.touching, Lanes(kSliding)));
       w.ground_force[slot] = fn;
       gp.must_slide = Mask(false);
+      gp.redone = Mask(false);
     }
   }
-  return violations;
+  return {violations, normals};
 }
 
 void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<V6>& f_other) {

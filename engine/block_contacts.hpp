@@ -12,10 +12,19 @@ namespace engine {
 // slip): the others' vertices have the same inputs, so the same results.
 void blockGroundContacts(const Model& m, BlockWorkspace& w, lanes::Lanes& count, bool only_slipped = false);
 
+// What blockFinishGroundContacts found wrong, per lane: a sticking vertex
+// beyond the friction cone (it slides: the implicit terms change), a sliding
+// vertex whose friction used a normal force the step did not give it (its
+// forces alone change). Either marks its body in w.slipped.
+struct GroundCorrections {
+  lanes::Mask slips, normals;
+};
+
 // After an ABA: the vertices' actual forces; sticking vertices beyond the
-// friction cone are marked must_slide (the returned lanes had one). With
-// commit, writes the persistent state the next step starts from.
-lanes::Mask blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit);
+// friction cone are marked must_slide, and sliding ones take this step's
+// normal force for their friction, once (Options::sliding_friction_this_step).
+// With commit, writes the persistent state the next step starts from.
+GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit);
 
 // Box-box contacts of the lanes in `live`, added to f_other; their number per
 // lane into w.contacts.

@@ -36,7 +36,7 @@ struct SelfContacts {
 // why each corrective pass ran (a pass can have several reasons) and how many
 // of the block's lanes needed it: what lockstep costs, for the benchmarks.
 struct PassCounts {
-  long steps = 0, passes = 0, slips = 0, limits = 0, pushes = 0, lanes_needing = 0;
+  long steps = 0, passes = 0, slips = 0, limits = 0, pushes = 0, normals = 0, lanes_needing = 0;
 };
 
 template <class L>
@@ -61,6 +61,10 @@ struct BlockWorkspaceT : TreeData<L> {
     V3 x, on_plane, anchor, ft;  // point in L; projection, anchor as `anchor`; explicit friction
     V3 onset;                    // the friction on the cone when its stick broke (blockFinishGroundContacts)
     L fn;                       // explicit normal force
+    L n_used;                   // the normal force its sliding friction used
+    L n_step;                   // this step's actual normal force, once its friction is redone
+    Mask redone;                // its friction was redone with n_step in this step
+    Mask slipping;              // sliding at stick_speed or faster (a slower one sticks next step)
   };
   std::vector<V3> anchor;
   // The ground plane's offset along its normal, in the frame the block's

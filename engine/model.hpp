@@ -31,6 +31,8 @@ struct ContactParams {
   double self_time_constant = 0.002;  // s: box-box penetrations are pushed out at depth / this...
   double self_max_speed = 0.3;        // m/s: ...but never faster than this
   double stick_speed = 1e-3;          // m/s: a sliding vertex slower than this sticks
+  double normal_redo = 0.01;          // a sliding vertex's friction is redone, once per step, when its
+                                      // normal force came out more than this fraction off the one it used
   double ground_friction = 0.6;       // Coulomb mu, box-ground
   double self_friction = 0.6;         // Coulomb mu, box-box inside the robot
 };
@@ -62,6 +64,11 @@ struct Options {
   // as before; docs/engine.md, "Box-ground"; experiments recorded before it
   // resume with it).
   bool slip_onset_breaking_force = true;
+  // A sliding vertex's Coulomb force is mu times the last step's normal force
+  // (false), or this step's (true: redone once through a corrective pass when
+  // the step's normal force differs from the one it used). Not the default:
+  // docs/agreement.md says what it gains and what it costs.
+  bool sliding_friction_this_step = false;
   Precision precision = Precision::Double;
 };
 

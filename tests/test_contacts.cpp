@@ -117,6 +117,33 @@ TEST_P(GroundContact, SlidingBoxDeceleratesAtMuG) {
   EXPECT_LT(std::abs(sim.state().v.x()), 1e-3);  // stopped, and stays
 }
 
+// Options::sliding_friction_this_step: Coulomb friction is mu times the
+// normal force of the same step. A box sliding at 1 m/s is pressed with 4 g
+// from one step on: it must lose mu 4 g h of speed a step from that step on.
+// With the last step's normal force (the default) the first step brakes with
+// 1 g, so 5 steps lose 15 % too little.
+double speedLostWhenPressed(Options o, bool this_step) {
+  o.sliding_friction_this_step = this_step;
+  Model m = freeBox(o);
+  Sim sim(m, boxAt(m, Vec3(0, 0, 0.04)));
+  for (int k = 0; k < 300; ++k) sim.step();  // settle
+  sim.s.root_v(0, 0) = 1.0;
+  sim.s.momentum_valid(0, 0) = 0.0;  // the momentum changed by hand
+  for (int k = 0; k < 20; ++k) sim.step();  // sliding
+  const double before = sim.state().v.x();
+  m.options.gravity = 4.0 * o.gravity;
+  for (int k = 0; k < 5; ++k) sim.step();
+  return (before - sim.state().v.x()) / (kMu * 4 * kG * 5 * o.dt);
+}
+
+TEST_P(GroundContact, SlidingFrictionUsesThisStepsNormalForce) {
+  const double now = speedLostWhenPressed(options(), true), before = speedLostWhenPressed(options(), false);
+  std::printf("pressed with 4 g while sliding: speed lost in 5 steps / (mu 4 g 5 h) = %.4f (last step's normal: %.4f)\n",
+              now, before);
+  EXPECT_NEAR(now, 1.0, 0.02);
+  EXPECT_NEAR(before, 1.0 - 3.0 / 20.0, 0.02);  // the test tells the two laws apart
+}
+
 // Contact must not add energy: from the last step before the box touches,
 // kinetic + potential + contact-spring energy never rises. (Before it, free
 // fall under symplectic Euler gains m g^2 h^2 / 2 a step: not the contact's.)

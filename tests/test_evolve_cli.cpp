@@ -369,3 +369,25 @@ TEST(EvolveCli, ExperimentsFromBeforeTheSlipOnsetResumeWithTheOldOnset) {
                        freshDir("onset-bad"),
                    "unknown slip onset 'bogus'; allowed: breaking-force, slip-velocity");
 }
+
+// Sliding friction with this step's normal force is a module file's choice
+// (engine.sliding_normal), recorded in the experiment; a record without it
+// resumes with the last step's normal force, the default.
+TEST(EvolveCli, TheSlidingNormalIsRecordedAndARecordWithoutItResumesWithTheDefault) {
+  const std::string now = freshDir("normal-now"), old = freshDir("normal-old"), plain = freshDir("normal-plain");
+  const std::string args = kTiny + "--algorithm ob-pso --generations 3 --runs 1 ";
+  const std::string module = moduleWithEngine(now, "sliding_normal", "this-step");
+  ASSERT_EQ(cli::run(args + "--module " + module + " --out " + now).code, 0);
+  EXPECT_EQ(readJson(now + "/experiment.json")["episode"]["sliding_normal"], "this-step");
+  ASSERT_EQ(cli::run(args + "--out " + plain).code, 0);
+  EXPECT_FALSE(readJson(plain + "/experiment.json")["episode"].contains("sliding_normal"));
+  EXPECT_NE(cli::readFile(now + "/run-000-results.csv"), cli::readFile(plain + "/run-000-results.csv"));
+  ASSERT_EQ(cli::run(args + "--module " + module + " --out " + old).code, 0);
+  recordFromBefore(old, "sliding_normal");
+  const cli::Result r = cli::run("evolve --resume " + old);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(cli::readFile(old + "/run-000-results.csv"), cli::readFile(plain + "/run-000-results.csv"));
+  expectUsageError(args + "--module " + moduleWithEngine(freshDir("normal-bad"), "sliding_normal", "bogus") +
+                       " --out " + freshDir("normal-bad"),
+                   "unknown sliding normal 'bogus'; allowed: this-step, last-step");
+}

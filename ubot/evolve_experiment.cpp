@@ -96,6 +96,7 @@ json description(const Experiment& e) {
   if (in_reference) record["episode"]["engine"] = oracle.engineName();
   if (oracle.robot().model.options.com_follows_momentum) record["episode"]["root_step"] = "com-follows-momentum";
   if (oracle.robot().model.options.slip_onset_breaking_force) record["episode"]["slip_onset"] = "breaking-force";
+  if (oracle.robot().model.options.sliding_friction_this_step) record["episode"]["sliding_normal"] = "this-step";
   return record;
 }
 
@@ -175,6 +176,7 @@ Experiment resolveExperiment(const EvolveOptions& given) {
   robot.model.options.precision = parsePrecision(o.precision, "--precision");
   if (o.plain_root_step) robot.model.options.com_follows_momentum = false;
   if (o.slip_velocity_onset) robot.model.options.slip_onset_breaking_force = false;
+  if (o.last_step_sliding_normal) robot.model.options.sliding_friction_this_step = false;
   if (!robot.config.file.empty()) {
     e.robot_file = absolute(robot.config.file);
     e.robot_hash = search::fnv1a64Hex(search::readWholeFile(e.robot_file, "--robot"));
@@ -285,6 +287,7 @@ EvolveOptions storedExperimentOptions(const json& record, const std::string& fil
   EvolveOptions o = optionsFromJson(record.at("options"), file);
   o.plain_root_step = !(record.contains("episode") && record.at("episode").contains("root_step"));
   o.slip_velocity_onset = !(record.contains("episode") && record.at("episode").contains("slip_onset"));
+  o.last_step_sliding_normal = !(record.contains("episode") && record.at("episode").contains("sliding_normal"));
   return o;
 }
 

@@ -43,6 +43,8 @@ struct EvolveOptions {
   bool plain_root_step = false;
   // The same for the slip onset against the breaking force (no episode.slip_onset).
   bool slip_velocity_onset = false;
+  // And for sliding friction with this step's normal force (no episode.sliding_normal).
+  bool last_step_sliding_normal = false;
   std::string out;                // a new experiment's directory
   std::string resume;             // or the directory of one to continue
   int threads = 0;                // 0: every core

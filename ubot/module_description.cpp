@@ -147,6 +147,9 @@ ModuleDescription parseModuleDescription(const std::string& text, const std::str
   if (eng.has("slip_onset"))
     o.slip_onset_breaking_force =
         eng.at("slip_onset").oneOf({"breaking-force", "slip-velocity"}, "slip onset") == "breaking-force";
+  if (eng.has("sliding_normal"))
+    o.sliding_friction_this_step =
+        eng.at("sliding_normal").oneOf({"this-step", "last-step"}, "sliding normal") == "this-step";
   return d;
 }
 
