@@ -64,6 +64,19 @@ TEST(ModuleFile, ChangingAProvisionalFigureNeedsNoRecompiling) {
   EXPECT_NE(a, b);
 }
 
+// The engine's optional numerical settings reach the model's options.
+TEST(ModuleFile, OptionalEngineSettingsReachTheOptions) {
+  const ubot::ModuleDescription plain = ubot::loadModuleDescription(ubot::defaultModuleFile());
+  EXPECT_DOUBLE_EQ(plain.options.contact.stick_speed, engine::ContactParams{}.stick_speed);
+  EXPECT_FALSE(plain.options.sliding_friction_this_step);
+  json j = defaultFile();
+  j["engine"]["stick_speed"] = 0.006;
+  j["engine"]["sliding_normal"] = "this-step";
+  const ubot::ModuleDescription d = ubot::loadModuleDescription(writeTemp(j, "engine-settings.json"));
+  EXPECT_DOUBLE_EQ(d.options.contact.stick_speed, 0.006);
+  EXPECT_TRUE(d.options.sliding_friction_this_step);
+}
+
 TEST(ModuleFile, BadFilesNameTheFieldAndTheAllowedValues) {
   json j = defaultFile();
   j["module"]["bodies"]["P00"].erase("mass");
@@ -100,6 +113,10 @@ TEST(ModuleFile, BadFilesNameTheFieldAndTheAllowedValues) {
   j = defaultFile();
   j["world"]["episode_seconds"] = 1e6;
   expectError(j, "field 'world.episode_seconds': expected 0 < x <= 3600 s");
+
+  j = defaultFile();
+  j["engine"]["stick_speed"] = 0;
+  expectError(j, "field 'engine.stick_speed': expected a number > 0");
 
   const std::string path = std::string(UBOT_BINARY_DIR) + "/not-json.json";
   std::ofstream(path) << "{ this is not json";

@@ -144,6 +144,7 @@ ModuleDescription parseModuleDescription(const std::string& text, const std::str
   if (eng.has("root_step"))
     o.com_follows_momentum = eng.at("root_step").oneOf({"com-follows-momentum", "plain"}, "root step") ==
                              "com-follows-momentum";
+  if (eng.has("stick_speed")) o.contact.stick_speed = eng.at("stick_speed").positive();
   if (eng.has("slip_onset"))
     o.slip_onset_breaking_force =
         eng.at("slip_onset").oneOf({"breaking-force", "slip-velocity"}, "slip onset") == "breaking-force";
