@@ -151,7 +151,6 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       gp.anchor = anchor;
       gp.fn = onlyWhere(touching, fn);
       gp.ft = ft;
-      gp.n_used = n_used;
       gp.slipping = touching && !sticking && speed >= cp.stick_speed;
       if (stdx::none_of(touching)) continue;
       count += maskToLanes(touching);
@@ -212,7 +211,8 @@ GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, b
         // slower than stick_speed, which sticks next step: at rest (landing)
         // its slip's direction is round-off's.
         const Mask sliding = gp.slipping && !gp.redone;
-        const Mask off = sliding && lanes::abs(fn - gp.n_used) > cp.normal_redo * lanes::max(fn, gp.n_used);
+        const Lanes n_used = lanes::min(w.ground_force[slot], gp.fn);  // as blockGroundContacts, not yet redone
+        const Mask off = sliding && lanes::abs(fn - n_used) > cp.normal_redo * lanes::max(fn, n_used);
         if (stdx::any_of(off)) {
           w.slipped[i] = 1;
           normals = normals || off;

@@ -61,7 +61,6 @@ struct BlockWorkspaceT : TreeData<L> {
     V3 x, on_plane, anchor, ft;  // point in L; projection, anchor as `anchor`; explicit friction
     V3 onset;                    // the friction on the cone when its stick broke (blockFinishGroundContacts)
     L fn;                       // explicit normal force
-    L n_used;                   // the normal force its sliding friction used
     L n_step;                   // this step's actual normal force, once its friction is redone
     Mask redone;                // its friction was redone with n_step in this step
     Mask slipping;              // sliding at stick_speed or faster (a slower one sticks next step)

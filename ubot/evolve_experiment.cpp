@@ -20,6 +20,20 @@
 namespace ubot {
 namespace {
 
+// Engine laws that came after experiments were first recorded: a record names
+// each in its episode (key: value) when it is on, so a record without it was
+// evolved with the law off and resumes, and is re-simulated, with it off.
+struct EngineLaw {
+  const char* key;
+  const char* value;
+  bool engine::Options::*on;
+};
+constexpr EngineLaw kEngineLaws[] = {
+    {"root_step", "com-follows-momentum", &engine::Options::com_follows_momentum},
+    {"slip_onset", "breaking-force", &engine::Options::slip_onset_breaking_force},
+    {"sliding_normal", "this-step", &engine::Options::sliding_friction_this_step},
+};
+
 using nlohmann::json;
 
 [[noreturn]] void bad(const std::string& message) { throw InputError(message); }
@@ -94,9 +108,8 @@ json description(const Experiment& e) {
   };
   if (in_float) record["episode"]["precision"] = "float";
   if (in_reference) record["episode"]["engine"] = oracle.engineName();
-  if (oracle.robot().model.options.com_follows_momentum) record["episode"]["root_step"] = "com-follows-momentum";
-  if (oracle.robot().model.options.slip_onset_breaking_force) record["episode"]["slip_onset"] = "breaking-force";
-  if (oracle.robot().model.options.sliding_friction_this_step) record["episode"]["sliding_normal"] = "this-step";
+  for (const EngineLaw& law : kEngineLaws)
+    if (oracle.robot().model.options.*law.on) record["episode"][law.key] = law.value;
   return record;
 }
 
@@ -174,9 +187,9 @@ Experiment resolveExperiment(const EvolveOptions& given) {
 
   Robot robot = buildNamedRobot(d, o.robot);
   robot.model.options.precision = parsePrecision(o.precision, "--precision");
-  if (o.plain_root_step) robot.model.options.com_follows_momentum = false;
-  if (o.slip_velocity_onset) robot.model.options.slip_onset_breaking_force = false;
-  if (o.last_step_sliding_normal) robot.model.options.sliding_friction_this_step = false;
+  for (const EngineLaw& law : kEngineLaws)
+    if (std::find(o.laws_off.begin(), o.laws_off.end(), law.key) != o.laws_off.end())
+      robot.model.options.*law.on = false;
   if (!robot.config.file.empty()) {
     e.robot_file = absolute(robot.config.file);
     e.robot_hash = search::fnv1a64Hex(search::readWholeFile(e.robot_file, "--robot"));
@@ -285,9 +298,8 @@ EvolveOptions optionsFromJson(const json& j, const std::string& file) {
 EvolveOptions storedExperimentOptions(const json& record, const std::string& file) {
   if (!record.contains("options")) bad(file + ": no field 'options'");
   EvolveOptions o = optionsFromJson(record.at("options"), file);
-  o.plain_root_step = !(record.contains("episode") && record.at("episode").contains("root_step"));
-  o.slip_velocity_onset = !(record.contains("episode") && record.at("episode").contains("slip_onset"));
-  o.last_step_sliding_normal = !(record.contains("episode") && record.at("episode").contains("sliding_normal"));
+  for (const EngineLaw& law : kEngineLaws)
+    if (!(record.contains("episode") && record.at("episode").contains(law.key))) o.laws_off.push_back(law.key);
   return o;
 }
 

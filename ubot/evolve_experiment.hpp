@@ -37,14 +37,10 @@ struct EvolveOptions {
   std::string module_file;        // "": the default module file
   std::string precision = "double";  // the engine's lanes: double or float (ubot/precision.hpp)
   std::string engine = kOwnEngine;   // or a reference engine (ubot/episode_engine.hpp)
-  // Not an option: set on resuming an experiment recorded before the
-  // COM-following root step (its record has no episode.root_step), so that it
-  // goes on with the plain step and the bits it began with.
-  bool plain_root_step = false;
-  // The same for the slip onset against the breaking force (no episode.slip_onset).
-  bool slip_velocity_onset = false;
-  // And for sliding friction with this step's normal force (no episode.sliding_normal).
-  bool last_step_sliding_normal = false;
+  // Not an option: set on resuming, the engine laws (episode keys such as
+  // root_step, slip_onset, sliding_normal) its record does not name, so that
+  // it goes on with them off and the bits it began with.
+  std::vector<std::string> laws_off;
   std::string out;                // a new experiment's directory
   std::string resume;             // or the directory of one to continue
   int threads = 0;                // 0: every core
