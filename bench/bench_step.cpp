@@ -42,6 +42,7 @@ void stepIn(benchmark::State& st, engine::Precision precision) {
   st.counters["limits"] = (p1.limits - p0.limits) / block_steps;
   st.counters["pushes"] = (p1.pushes - p0.pushes) / block_steps;
   st.counters["normals"] = (p1.normals - p0.normals) / block_steps;
+  st.counters["landings"] = (p1.landings - p0.landings) / block_steps;
   st.counters["lanes_needing"] = (p1.lanes_needing - p0.lanes_needing) / block_steps;
 }
 

@@ -86,6 +86,7 @@ PassCounts passCounts(const BatchState& s) {
     sum.limits += c.limits;
     sum.pushes += c.pushes;
     sum.normals += c.normals;
+    sum.landings += c.landings;
     sum.lanes_needing += c.lanes_needing;
   };
   for (const auto& w : s.scratch) add(w.pass_counts);

@@ -41,6 +41,8 @@ void clearPoint(BlockWorkspace::GroundPoint& gp) {
   gp.must_slide = Mask(false);
   gp.redone = Mask(false);
   gp.slipping = Mask(false);
+  gp.must_touch = Mask(false);
+  gp.depth = -1.0;
   gp.fn = 0.0;
   gp.ft = zero3();
 }
@@ -117,7 +119,7 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       // pushing only (speculative: a fast vertex is caught before it goes in).
       const Lanes predicted = depth - h * vn;
       const Lanes fn = cp.stiffness * predicted - cp.damping * vn;
-      const Mask touching = predicted > 0.0 && fn > 0.0;
+      const Mask touching = (predicted > 0.0 && fn > 0.0) || gp.must_touch;
       const Lanes& was = w.ground_mode[slot];
       // A landing vertex slides (no normal force known yet); a sliding one
       // sticks when it has (nearly) stopped or its slip reversed against the
@@ -132,7 +134,9 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       // Sliding: Coulomb against the slip with the last step's normal force
       // (capped by this step's explicit one as the vertex lifts off), or with
       // this step's once a corrective pass has found it.
-      const Lanes n_used = select(gp.redone, gp.n_step, lanes::min(w.ground_force[slot], fn));
+      // A vertex switched on by its new velocity has no explicit force to cap it.
+      const Lanes n_used = select(gp.redone, gp.n_step,
+                                  select(gp.must_touch, w.ground_force[slot], lanes::min(w.ground_force[slot], fn)));
       const Lanes limit = cp.ground_friction * n_used;
       const Lanes speed = norm(vt);
       const Mask moving = touching && speed > 0.0;
@@ -147,6 +151,8 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       gp.touching = touching;
       gp.sticking = sticking;
       gp.x = x;
+      gp.depth = depth;
+      gp.vn = vn;
       gp.on_plane = on_plane;
       gp.anchor = anchor;
       gp.fn = onlyWhere(touching, fn);
@@ -170,19 +176,39 @@ GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, b
   const double imp_n = h * cp.damping + h * h * cp.stiffness;
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
   const bool this_step = o.sliding_friction_this_step;
-  Mask violations(false), normals(false);
+  Mask violations(false), normals(false), landings(false);
   if (!commit) std::fill(w.slipped.begin(), w.slipped.end(), 0);
   for (int b = 0; b < m.numBoxes(); ++b) {
     const int i = m.boxes[b].body;
     for (int k = 0; k < 8; ++k) {
       const int slot = 8 * b + k;
       BlockWorkspace::GroundPoint& gp = w.ground_points[slot];
+      if (!commit) {
+        // A vertex in the ground that the step's start judged leaving (its
+        // predicted depth or force not positive) but that the step's new
+        // velocity keeps in it: switched on, since its spring-damper at the
+        // step's end pushes. Without it a stiff ground (h^2 k above about
+        // twice a vertex's mass) lets a resting vertex touch every other step
+        // only, with no friction (docs/engine.md, "Box-ground").
+        const Mask free_in = !gp.touching && gp.depth > 0.0 && Mask(o.landing_by_new_velocity);
+        if (stdx::any_of(free_in)) {
+          const Lanes vn1 = gp.vn + h * dot(n, pointVelocity(w.a[i], gp.x));
+          const Mask lands = free_in && gp.depth - h * vn1 > 0.0 &&
+                             cp.stiffness * (gp.depth - h * vn1) - cp.damping * vn1 > 0.0;
+          if (stdx::any_of(lands)) {
+            w.slipped[i] = 1;
+            landings = landings || lands;
+            gp.must_touch = gp.must_touch || lands;
+          }
+        }
+      }
       if (stdx::none_of(gp.touching)) {  // free everywhere: its anchor is never read
         if (commit) {
           w.ground_mode[slot] = kFree;
           w.ground_force[slot] = 0.0;
           gp.must_slide = Mask(false);
           gp.redone = Mask(false);
+          gp.must_touch = Mask(false);
         }
         continue;
       }
@@ -228,9 +254,10 @@ GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, b
       w.ground_force[slot] = fn;
       gp.must_slide = Mask(false);
       gp.redone = Mask(false);
+      gp.must_touch = Mask(false);
     }
   }
-  return {violations, normals};
+  return {violations, normals, landings};
 }
 
 void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<V6>& f_other) {

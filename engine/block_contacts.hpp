@@ -15,9 +15,11 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, lanes::Lanes& count,
 // What blockFinishGroundContacts found wrong, per lane: a sticking vertex
 // beyond the friction cone (it slides: the implicit terms change), a sliding
 // vertex whose friction used a normal force the step did not give it (its
-// forces alone change). Either marks its body in w.slipped.
+// forces alone change), a free vertex in the ground that the new velocity
+// keeps in it (it touches: the implicit terms change). Each marks its body
+// in w.slipped.
 struct GroundCorrections {
-  lanes::Mask slips, normals;
+  lanes::Mask slips = lanes::Mask(false), normals = lanes::Mask(false), landings = lanes::Mask(false);
 };
 
 // After an ABA: the vertices' actual forces; sticking vertices beyond the

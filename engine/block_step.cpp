@@ -244,26 +244,27 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   constexpr int kMaxPasses = 4;
   for (int pass = 1; pass < kMaxPasses; ++pass) {
     const GroundCorrections ground =
-        m.options.ground ? blockFinishGroundContacts(m, w, false) : GroundCorrections{Mask(false), Mask(false)};
-    const Mask slips = ground.slips, normals = ground.normals;
+        m.options.ground ? blockFinishGroundContacts(m, w, false) : GroundCorrections{};
+    const Mask slips = ground.slips, normals = ground.normals, landings = ground.landings;
     const Mask limits = blockMissedLimits(m, w);
     const Mask pushes = blockCorrectSelfContacts(m, w, live, f_other);
-    if (stdx::none_of(slips || normals || limits || pushes)) break;
+    if (stdx::none_of(slips || normals || landings || limits || pushes)) break;
     ++pc.passes;
     pc.slips += stdx::any_of(slips);
     pc.normals += stdx::any_of(normals);
+    pc.landings += stdx::any_of(landings);
     pc.limits += stdx::any_of(limits);
     pc.pushes += stdx::any_of(pushes);
-    pc.lanes_needing += stdx::popcount(slips || normals || limits || pushes);
-    if (stdx::any_of(slips || normals)) {
+    pc.lanes_needing += stdx::popcount(slips || normals || landings || limits || pushes);
+    if (stdx::any_of(slips || normals || landings)) {
       Lanes unused(0.0);
       blockGroundContacts(m, w, unused, true);
     }
     if (stdx::any_of(limits)) blockJointTorques(m, w);
     sumForces(m, w, f_other);
-    // A slip or a limit changes the implicit terms, so the inertias too; a
-    // box-box top-up or a sliding vertex's new normal force changes forces alone.
-    if (stdx::any_of(slips || limits))
+    // A slip, a landing or a limit changes the implicit terms, so the
+    // inertias too; a box-box top-up or a sliding vertex's new normal force changes forces alone.
+    if (stdx::any_of(slips || landings || limits))
       articulatedBodyForward(m, w);
     else
       articulatedForces(m, w);

@@ -36,7 +36,7 @@ struct SelfContacts {
 // why each corrective pass ran (a pass can have several reasons) and how many
 // of the block's lanes needed it: what lockstep costs, for the benchmarks.
 struct PassCounts {
-  long steps = 0, passes = 0, slips = 0, limits = 0, pushes = 0, normals = 0, lanes_needing = 0;
+  long steps = 0, passes = 0, slips = 0, limits = 0, pushes = 0, normals = 0, landings = 0, lanes_needing = 0;
 };
 
 template <class L>
@@ -64,6 +64,10 @@ struct BlockWorkspaceT : TreeData<L> {
     L n_step;                   // this step's actual normal force, once its friction is redone
     Mask redone;                // its friction was redone with n_step in this step
     Mask slipping;              // sliding at stick_speed or faster (a slower one sticks next step)
+    // A vertex in the ground that the step's start judged leaving, but whose
+    // new velocity keeps it in: switched on by blockFinishGroundContacts.
+    Mask must_touch;
+    L depth, vn;  // depth and normal speed at the step's start (depth < 0 where not computed)
   };
   std::vector<V3> anchor;
   // The ground plane's offset along its normal, in the frame the block's

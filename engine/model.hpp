@@ -69,6 +69,13 @@ struct Options {
   // the step's normal force differs from the one it used). Not the default:
   // docs/agreement.md says what it gains and what it costs.
   bool sliding_friction_this_step = false;
+  // A vertex in the ground that the step's start judged leaving is switched
+  // on when the step's new velocity keeps its spring-damper pushing (true,
+  // through a corrective pass), or left free for the step (false: as before;
+  // on a ground with h^2 k above twice a vertex's mass it then touched every
+  // other step; docs/engine.md, "Box-ground"; experiments recorded before
+  // it resume with it off).
+  bool landing_by_new_velocity = true;
   Precision precision = Precision::Double;
 };
 

@@ -117,6 +117,37 @@ TEST_P(GroundContact, SlidingBoxDeceleratesAtMuG) {
   EXPECT_LT(std::abs(sim.state().v.x()), 1e-3);  // stopped, and stays
 }
 
+// Grounds 10 and 100 times stiffer than shipped, where h^2 k is above twice a
+// vertex's share of the mass (0.075 kg): without the landing switch a vertex
+// the pass keeps in the ground touched every other step only, the box rested
+// 16 um deep instead of m g / 4k, and it slid with no friction at all.
+TEST_P(GroundContact, AStiffGroundHoldsAndBrakesTheBox) {
+  for (const double k : {1e6, 1e7}) {
+    Options o = options();
+    o.contact.stiffness = k;
+    const Model m = freeBox(o);
+    Sim sim(m, boxAt(m, Vec3(0, 0, 0.04)));
+    for (int s = 0; s < 500; ++s) sim.step();
+    const double rest = 0.3 * kG / (4 * k), penetration = -lowestVertex(sim);
+    // In float the 4-cm height is rounded to ulp(z) = 2 eps z.
+    EXPECT_NEAR(penetration, rest, tol(0.01 * rest, 4 * kFloatEps * 0.04)) << "k = " << k;
+    sim.s.root_v(0, 0) = 1.0;
+    sim.s.momentum_valid(0, 0) = 0.0;  // the momentum changed by hand
+    std::vector<double> vx;
+    for (int s = 0; s < 200; ++s) {
+      sim.step();
+      vx.push_back(sim.state().v.x());
+    }
+    const double decel = (vx[19] - vx[119]) / 0.1;
+    std::printf("ground k = %g: resting %.4g um (m g / 4k = %.4g), sliding deceleration %.4f m/s^2\n", k,
+                penetration * 1e6, rest * 1e6, decel);
+    // In float the rounding of z moves each vertex's normal force by up to
+    // k ulp(z), relative to m g / 4: 0.65 % at k = 1e6, 6.5 % at 1e7.
+    const double quantised = 4 * k * (2 * kFloatEps * 0.04) / (0.3 * kG);
+    EXPECT_NEAR(decel / (kMu * kG), 1.0, tol(0.02, std::max(0.02, quantised))) << "k = " << k;
+  }
+}
+
 // Options::sliding_friction_this_step: Coulomb friction is mu times the
 // normal force of the same step. A box sliding at 1 m/s is pressed with 4 g
 // from one step on: it must lose mu 4 g h of speed a step from that step on.

@@ -348,26 +348,39 @@ TEST(EvolveCli, ExperimentsFromBeforeTheComStepResumeWithThePlainStep) {
                    "unknown root step 'bogus'; allowed: com-follows-momentum, plain");
 }
 
-// The same for the slip onset: an experiment recorded before it (no
-// episode.slip_onset) resumes with the slip-velocity onset.
-TEST(EvolveCli, ExperimentsFromBeforeTheSlipOnsetResumeWithTheOldOnset) {
-  const std::string now = freshDir("onset-now"), old = freshDir("onset-old"), before = freshDir("onset-before");
+namespace {
+
+// The same for the later default laws: an experiment recorded before one (no
+// episode.`key`) resumes with it off (engine.`key` = `off`).
+void expectARecordFromBeforeTheLawResumesWithItOff(const std::string& key, const std::string& on,
+                                                   const std::string& off, const std::string& error) {
+  const std::string now = freshDir(key + "-now"), old = freshDir(key + "-old"), before = freshDir(key + "-before");
   const std::string args = kTiny + "--algorithm ob-pso --generations 3 --runs 1 ";
   ASSERT_EQ(cli::run(args + "--out " + now).code, 0);
-  EXPECT_EQ(readJson(now + "/experiment.json")["episode"]["slip_onset"], "breaking-force");
-  ASSERT_EQ(cli::run(args + "--module " + moduleWithEngine(before, "slip_onset", "slip-velocity") + " --out " + before)
-                .code,
-            0);
-  EXPECT_FALSE(readJson(before + "/experiment.json")["episode"].contains("slip_onset"));
+  EXPECT_EQ(readJson(now + "/experiment.json")["episode"][key], on);
+  ASSERT_EQ(cli::run(args + "--module " + moduleWithEngine(before, key, off) + " --out " + before).code, 0);
+  EXPECT_FALSE(readJson(before + "/experiment.json")["episode"].contains(key));
   EXPECT_NE(cli::readFile(now + "/run-000-results.csv"), cli::readFile(before + "/run-000-results.csv"));
   ASSERT_EQ(cli::run(args + "--out " + old).code, 0);
-  recordFromBefore(old, "slip_onset");
+  recordFromBefore(old, key);
   const cli::Result r = cli::run("evolve --resume " + old);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(cli::readFile(old + "/run-000-results.csv"), cli::readFile(before + "/run-000-results.csv"));
-  expectUsageError(args + "--module " + moduleWithEngine(freshDir("onset-bad"), "slip_onset", "bogus") + " --out " +
-                       freshDir("onset-bad"),
-                   "unknown slip onset 'bogus'; allowed: breaking-force, slip-velocity");
+  expectUsageError(args + "--module " + moduleWithEngine(freshDir(key + "-bad"), key, "bogus") + " --out " +
+                       freshDir(key + "-bad"),
+                   error);
+}
+
+}  // namespace
+
+TEST(EvolveCli, ExperimentsFromBeforeTheSlipOnsetResumeWithTheOldOnset) {
+  expectARecordFromBeforeTheLawResumesWithItOff("slip_onset", "breaking-force", "slip-velocity",
+                                                "unknown slip onset 'bogus'; allowed: breaking-force, slip-velocity");
+}
+
+TEST(EvolveCli, ExperimentsFromBeforeTheLandingSwitchResumeWithoutIt) {
+  expectARecordFromBeforeTheLawResumesWithItOff("landing", "new-velocity", "start-of-step",
+                                                "unknown landing 'bogus'; allowed: new-velocity, start-of-step");
 }
 
 // Sliding friction with this step's normal force is a module file's choice

@@ -38,7 +38,7 @@ struct EvolveOptions {
   std::string precision = "double";  // the engine's lanes: double or float (ubot/precision.hpp)
   std::string engine = kOwnEngine;   // or a reference engine (ubot/episode_engine.hpp)
   // Not an option: set on resuming, the engine laws (episode keys such as
-  // root_step, slip_onset, sliding_normal) its record does not name, so that
+  // root_step, slip_onset, sliding_normal, landing) its record does not name, so that
   // it goes on with them off and the bits it began with.
   std::vector<std::string> laws_off;
   std::string out;                // a new experiment's directory

@@ -151,6 +151,9 @@ ModuleDescription parseModuleDescription(const std::string& text, const std::str
   if (eng.has("sliding_normal"))
     o.sliding_friction_this_step =
         eng.at("sliding_normal").oneOf({"this-step", "last-step"}, "sliding normal") == "this-step";
+  if (eng.has("landing"))
+    o.landing_by_new_velocity =
+        eng.at("landing").oneOf({"new-velocity", "start-of-step"}, "landing") == "new-velocity";
   return d;
 }
 
