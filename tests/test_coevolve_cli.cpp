@@ -210,4 +210,34 @@ TEST(CoevolveCli, BadArgumentsGetOneLineNamingTheOptionAndExitCode2) {
   expectUsageError("coevolve --resume " + dir, "state.json");
 }
 
+// A co-evolution records the engine laws that are on, like an experiment; a
+// record without one (made before it) resumes with it off, so its runs keep
+// the bits they began with.
+TEST(CoevolveCli, ARecordFromBeforeTheLandingSwitchResumesWithItOff) {
+  const std::string now = freshDir("law-now"), before = freshDir("law-before"), old = freshDir("law-old");
+  const std::string args = kTiny + "--generations 2 ";
+  nlohmann::json m = nlohmann::json::parse(cli::readFile(std::string(UBOT_DATA_DIR) + "/ubot-module.json"));
+  m["engine"]["landing"] = "start-of-step";
+  const std::string module = before + "-module.json";
+  std::ofstream(module) << m.dump(2);
+  ASSERT_EQ(cli::run(args + "--out " + now).code, 0);
+  ASSERT_EQ(cli::run(args + "--module " + module + " --out " + before).code, 0);
+  const auto record = [](const std::string& dir) {
+    return nlohmann::json::parse(cli::readFile(dir + "/coevolution.json"));
+  };
+  EXPECT_EQ(record(now)["episode"]["landing"], "new-velocity");
+  EXPECT_FALSE(record(before)["episode"].contains("landing"));
+  EXPECT_NE(cli::readFile(now + "/best.csv"), cli::readFile(before + "/best.csv"));
+  // An old record: a new run's with the key taken out, nothing saved yet.
+  ASSERT_EQ(cli::run(args + "--out " + old).code, 0);
+  nlohmann::json r = record(old);
+  r["episode"].erase("landing");
+  for (const auto& f : fs::directory_iterator(old)) fs::remove(f.path());
+  std::ofstream(old + "/coevolution.json") << r.dump(2);
+  const cli::Result resumed = cli::run("coevolve --resume " + old);
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(cli::readFile(old + "/best.csv"), cli::readFile(before + "/best.csv"));
+  EXPECT_EQ(cli::readFile(old + "/generations.csv"), cli::readFile(before + "/generations.csv"));
+}
+
 }  // namespace

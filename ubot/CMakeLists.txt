@@ -21,6 +21,7 @@ add_library(ubot_robots
   named_oracle.cpp
   oracle_problem.cpp
   map_elites_options.cpp
+  engine_laws.cpp
   evolve_experiment.cpp
   evolution.cpp
   trajectory.cpp

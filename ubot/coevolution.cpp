@@ -13,6 +13,7 @@
 #include "ubot/coevolution_files.hpp"
 #include "ubot/configuration_json.hpp"
 #include "ubot/controller.hpp"
+#include "ubot/engine_laws.hpp"
 #include "ubot/episode_engine.hpp"
 #include "ubot/robot.hpp"
 
@@ -139,6 +140,12 @@ Coevolution::Coevolution(const CoevolveOptions& given_options, ControlSearch sea
                       .string();
   module_hash_ = search::fnv1a64Hex(search::readWholeFile(o.module_file, "--module"));
   module_ = loadModuleDescription(o.module_file);
+  const std::string record_path = dir_ + "/" + files::kRecord;
+  json stored;
+  if (resuming) {  // a record from before an engine law goes on with it off
+    stored = search::readJsonFile(record_path, "--resume");
+    switchLawsOff(module_.options, lawsNotRecorded(stored));
+  }
   if (o.seconds < 0 && !given(o, "seconds")) o.seconds = module_.episode_seconds;
   if (!(o.seconds >= module_.sample_period && o.seconds <= 3600))
     bad("--seconds " + std::to_string(o.seconds) + ": allowed " + std::to_string(module_.sample_period) +
@@ -158,7 +165,7 @@ Coevolution::Coevolution(const CoevolveOptions& given_options, ControlSearch sea
   threads_ = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   rng_ = search::Rng(o.seed, 0, search::fnv1a64("coevolve/outer"));
 
-  const json record{{"format", kFormat},
+  json record{{"format", kFormat},
                     {"ubot_version", UBOT_VERSION},
                     {"options", optionsJson(o)},
                     {"module_file", {{"path", o.module_file}, {"fnv1a64", module_hash_}}},
@@ -166,9 +173,8 @@ Coevolution::Coevolution(const CoevolveOptions& given_options, ControlSearch sea
                     {"genes", gene_names_},
                     {"episode", {{"seconds", settings_.seconds}, {"sample_period", settings_.sample_period}}},
                     {"objective", "distance (m) of the best controller genes the inner OB-PSO found"}};
-  const std::string record_path = dir_ + "/" + files::kRecord;
+  recordEngineLaws(module_.options, record["episode"]);
   if (resuming) {
-    const json stored = search::readJsonFile(record_path, "--resume");
     if (stored.value("module_file", json::object()).value("fnv1a64", "") != module_hash_)
       bad(record_path + ": the module file " + o.module_file + " has changed since the run began");
     restore();

@@ -9,6 +9,7 @@
 #include "search/json_integer.hpp"
 #include "search/run_files.hpp"
 #include "ubot/catalogue.hpp"
+#include "ubot/engine_laws.hpp"
 #include "ubot/map_elites_options.hpp"
 #include "ubot/oracle_problem.hpp"
 #include "ubot/precision.hpp"
@@ -19,21 +20,6 @@
 
 namespace ubot {
 namespace {
-
-// Engine laws that came after experiments were first recorded: a record names
-// each in its episode (key: value) when it is on, so a record without it was
-// evolved with the law off and resumes, and is re-simulated, with it off.
-struct EngineLaw {
-  const char* key;
-  const char* value;
-  bool engine::Options::*on;
-};
-constexpr EngineLaw kEngineLaws[] = {
-    {"root_step", "com-follows-momentum", &engine::Options::com_follows_momentum},
-    {"slip_onset", "breaking-force", &engine::Options::slip_onset_breaking_force},
-    {"sliding_normal", "this-step", &engine::Options::sliding_friction_this_step},
-    {"landing", "new-velocity", &engine::Options::landing_by_new_velocity},
-};
 
 using nlohmann::json;
 
@@ -109,8 +95,7 @@ json description(const Experiment& e) {
   };
   if (in_float) record["episode"]["precision"] = "float";
   if (in_reference) record["episode"]["engine"] = oracle.engineName();
-  for (const EngineLaw& law : kEngineLaws)
-    if (oracle.robot().model.options.*law.on) record["episode"][law.key] = law.value;
+  recordEngineLaws(oracle.robot().model.options, record["episode"]);
   return record;
 }
 
@@ -188,9 +173,7 @@ Experiment resolveExperiment(const EvolveOptions& given) {
 
   Robot robot = buildNamedRobot(d, o.robot);
   robot.model.options.precision = parsePrecision(o.precision, "--precision");
-  for (const EngineLaw& law : kEngineLaws)
-    if (std::find(o.laws_off.begin(), o.laws_off.end(), law.key) != o.laws_off.end())
-      robot.model.options.*law.on = false;
+  switchLawsOff(robot.model.options, o.laws_off);
   if (!robot.config.file.empty()) {
     e.robot_file = absolute(robot.config.file);
     e.robot_hash = search::fnv1a64Hex(search::readWholeFile(e.robot_file, "--robot"));
@@ -299,8 +282,7 @@ EvolveOptions optionsFromJson(const json& j, const std::string& file) {
 EvolveOptions storedExperimentOptions(const json& record, const std::string& file) {
   if (!record.contains("options")) bad(file + ": no field 'options'");
   EvolveOptions o = optionsFromJson(record.at("options"), file);
-  for (const EngineLaw& law : kEngineLaws)
-    if (!(record.contains("episode") && record.at("episode").contains(law.key))) o.laws_off.push_back(law.key);
+  o.laws_off = lawsNotRecorded(record);
   return o;
 }
 
