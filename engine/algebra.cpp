@@ -36,6 +36,36 @@ V6<T> choleskySolve(const M6<T>& L, const V6<T>& b) {
 }
 
 template <class T>
+void luFactor(const M6<T>& A, M6<T>& LU) {
+  LU = A;
+  for (int k = 0; k < 6; ++k) {
+    const T inv = 1.0 / LU(k, k);
+    for (int i = k + 1; i < 6; ++i) {
+      const T l = LU(i, k) * inv;
+      LU(i, k) = l;
+      for (int j = k + 1; j < 6; ++j) LU(i, j) -= l * LU(k, j);
+    }
+  }
+}
+
+template <class T>
+V6<T> luSolve(const M6<T>& LU, const V6<T>& b) {
+  T y[6];
+  for (int i = 0; i < 6; ++i) {
+    T s = b.e[i];
+    for (int k = 0; k < i; ++k) s -= LU(i, k) * y[k];
+    y[i] = s;
+  }
+  V6<T> x;
+  for (int i = 5; i >= 0; --i) {
+    T s = y[i];
+    for (int k = i + 1; k < 6; ++k) s -= LU(i, k) * x.e[k];
+    x.e[i] = s / LU(i, i);
+  }
+  return x;
+}
+
+template <class T>
 V6<T> solveSpd(const M6<T>& A, const V6<T>& b) {
   M6<T> L;
   choleskyFactor(A, L);
@@ -48,6 +78,12 @@ template void choleskyFactor(const M6<lanes::LanesF>&, M6<lanes::LanesF>&);
 template V6<double> choleskySolve(const M6<double>&, const V6<double>&);
 template V6<lanes::LanesD> choleskySolve(const M6<lanes::LanesD>&, const V6<lanes::LanesD>&);
 template V6<lanes::LanesF> choleskySolve(const M6<lanes::LanesF>&, const V6<lanes::LanesF>&);
+template void luFactor(const M6<double>&, M6<double>&);
+template void luFactor(const M6<lanes::LanesD>&, M6<lanes::LanesD>&);
+template void luFactor(const M6<lanes::LanesF>&, M6<lanes::LanesF>&);
+template V6<double> luSolve(const M6<double>&, const V6<double>&);
+template V6<lanes::LanesD> luSolve(const M6<lanes::LanesD>&, const V6<lanes::LanesD>&);
+template V6<lanes::LanesF> luSolve(const M6<lanes::LanesF>&, const V6<lanes::LanesF>&);
 template V6<double> solveSpd(const M6<double>&, const V6<double>&);
 template V6<lanes::LanesD> solveSpd(const M6<lanes::LanesD>&, const V6<lanes::LanesD>&);
 template V6<lanes::LanesF> solveSpd(const M6<lanes::LanesF>&, const V6<lanes::LanesF>&);

@@ -183,6 +183,16 @@ inline V6<T> mul(const M6<T>& A, const V6<T>& x) {
   return r;
 }
 template <class T>
+inline V6<T> mulTransposed(const M6<T>& A, const V6<T>& x) {
+  V6<T> r;
+  for (int j = 0; j < 6; ++j) {
+    T s = A(0, j) * x.e[0];
+    for (int i = 1; i < 6; ++i) s += A(i, j) * x.e[i];
+    r.e[j] = s;
+  }
+  return r;
+}
+template <class T>
 inline M6<T>& operator+=(M6<T>& A, const M6<T>& B) {
   for (int i = 0; i < 36; ++i) A.e[i] += B.e[i];
   return A;
@@ -220,6 +230,13 @@ template <class T>
 void choleskyFactor(const M6<T>& A, M6<T>& L);
 template <class T>
 V6<T> choleskySolve(const M6<T>& L, const V6<T>& b);
+// The same for a general A whose symmetric part is positive definite (then
+// every leading minor is nonzero, so no pivoting is needed): A = L U with L
+// unit lower triangular, both in one M6, then the two substitutions.
+template <class T>
+void luFactor(const M6<T>& A, M6<T>& LU);
+template <class T>
+V6<T> luSolve(const M6<T>& LU, const V6<T>& b);
 
 // As Eigen values (one robot).
 inline Vec3 toEigen(const V3<double>& a) { return Vec3(a.e[0], a.e[1], a.e[2]); }

@@ -35,6 +35,15 @@ void addPointImplicit(M6& C, const V3& x, const Vec3& n, const Lanes& a, const L
     }
 }
 
+// C += a G d (G n)^T with G = [skew(x); 1]: the implicit term of a point
+// force a d (n . acc), not symmetric.
+void addPointImplicitOuter(M6& C, const V3& x, const V3& d, const Vec3& n, const Lanes& a) {
+  const V3 nb = broadcast(n);
+  const V6 gd = pointForce(x, a * d), gn = pointForce(x, nb);
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) C(r, c) += gd.e[r] * gn.e[c];
+}
+
 void clearPoint(BlockWorkspace::GroundPoint& gp) {
   gp.touching = Mask(false);
   gp.sticking = Mask(false);
@@ -42,6 +51,7 @@ void clearPoint(BlockWorkspace::GroundPoint& gp) {
   gp.redone = Mask(false);
   gp.slipping = Mask(false);
   gp.must_touch = Mask(false);
+  gp.lifts = Mask(false);
   gp.depth = -1.0;
   gp.fn = 0.0;
   gp.ft = zero3();
@@ -63,9 +73,10 @@ void addForces(const Model& m, SelfContacts& sc, int l, std::vector<V6>& f_other
   }
 }
 
-}  // namespace
-
-void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_slipped) {
+// The ground law, with the implicit sliding law (kImplicit) or without it: a
+// separate instance each, so the default law's code is not burdened by the other's.
+template <bool kImplicit>
+void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_slipped) {
   const Options& o = m.options;
   const ContactParams& cp = o.contact;
   const double h = o.dt;
@@ -73,6 +84,11 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
   const V3 nb = broadcast(n);
   const double imp_n = h * cp.damping + h * h * cp.stiffness;
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
+  constexpr bool implicit_slide = kImplicit;
+  // Sized with the workspace when the model has the law; once here if it was
+  // switched on after.
+  if (implicit_slide && w.ground_slide.size() != w.ground_points.size())
+    w.ground_slide.assign(w.ground_points.size(), zero3());
   for (int i = 0; i < m.numBodies(); ++i) {
     if (only_slipped && !w.slipped[i]) continue;
     w.f_ground[i] = zero6();
@@ -93,6 +109,8 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
     const Lanes centre_depth = w.ground_offset - dot(n, centre + w.origin);
     if (stdx::all_of(centre_depth + radius + reach < 0.0)) {
       for (int k = 0; k < 8; ++k) clearPoint(w.ground_points[8 * b + k]);
+      if constexpr (implicit_slide)
+        for (int k = 0; k < 8; ++k) w.ground_slide[8 * b + k] = zero3();
       continue;
     }
     const M3 R = mul(w.R[i], box.pose.R);
@@ -106,6 +124,7 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       const Lanes rough_depth = centre_depth - sign.x() * rise.e[0] - sign.y() * rise.e[1] - sign.z() * rise.e[2];
       if (stdx::all_of(rough_depth + reach < 0.0)) {
         clearPoint(gp);
+        if constexpr (implicit_slide) w.ground_slide[slot] = zero3();
         continue;
       }
       const V3 x = centre + mul(R, boxCorner(box.half, k));  // in L
@@ -147,7 +166,16 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       const Mask breaks = gp.must_slide && touching && onset > 0.0 && Mask(o.slip_onset_breaking_force);
       const V3 ft_slide = select(breaks, (limit / select(breaks, onset, Lanes(1.0))) * gp.onset,
                                  select(moving, (-limit / select(moving, speed, Lanes(1.0))) * vt, zero3()));
-      const V3 ft = select(sticking, ft_stick, select(touching, ft_slide, zero3()));
+      // Implicit law: mu times the normal force at the step's end, along the
+      // same direction: mu d (fn - imp_n n.a), its explicit part here.
+      V3 slide = zero3();
+      if constexpr (implicit_slide) {
+        const Mask slides = touching && !sticking && !gp.lifts;
+        slide = select(slides && breaks, (cp.ground_friction / select(breaks, onset, Lanes(1.0))) * gp.onset,
+                       select(slides && moving, (-cp.ground_friction / select(moving, speed, Lanes(1.0))) * vt, zero3()));
+      }
+      const V3 ft = select(sticking, ft_stick,
+                           select(touching, implicit_slide ? onlyWhere(touching, fn) * slide : ft_slide, zero3()));
       gp.touching = touching;
       gp.sticking = sticking;
       gp.x = x;
@@ -157,18 +185,21 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool o
       gp.anchor = anchor;
       gp.fn = onlyWhere(touching, fn);
       gp.ft = ft;
+      if constexpr (implicit_slide) w.ground_slide[slot] = slide;
       gp.slipping = touching && !sticking && speed >= cp.stick_speed;
       if (stdx::none_of(touching)) continue;
       count += maskToLanes(touching);
       const V6 f = pointForce(x, gp.fn * nb + ft);
       for (int e = 0; e < 6; ++e) w.f_ground[i].e[e] += onlyWhere(touching, f.e[e]);
       addPointImplicit(w.implicit_body[i], x, n, onlyWhere(touching, Lanes(imp_n)), onlyWhere(sticking, Lanes(imp_t)));
+      if constexpr (implicit_slide) addPointImplicitOuter(w.implicit_body[i], x, slide, n, Lanes(imp_n));
       w.has_implicit[i] = 1;
     }
   }
 }
 
-GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
+template <bool kImplicit>
+GroundCorrections finishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
   const Options& o = m.options;
   const ContactParams& cp = o.contact;
   const double h = o.dt;
@@ -176,7 +207,7 @@ GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, b
   const double imp_n = h * cp.damping + h * h * cp.stiffness;
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
   const bool this_step = o.sliding_friction_this_step;
-  Mask violations(false), normals(false), landings(false);
+  Mask violations(false), normals(false), landings(false), lifts(false);
   if (!commit) std::fill(w.slipped.begin(), w.slipped.end(), 0);
   for (int b = 0; b < m.numBoxes(); ++b) {
     const int i = m.boxes[b].body;
@@ -209,14 +240,26 @@ GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, b
           gp.must_slide = Mask(false);
           gp.redone = Mask(false);
           gp.must_touch = Mask(false);
+          gp.lifts = Mask(false);
         }
         continue;
       }
       // The point's share of the body's spatial acceleration gives the
       // implicit part of its forces.
       const V3 acc = pointVelocity(w.a[i], gp.x);
-      const Lanes fn = onlyWhere(gp.touching, lanes::max(Lanes(0.0), gp.fn - imp_n * dot(n, acc)));
-      V3 ft = select(gp.sticking, gp.ft - imp_t * tangential(n, acc), gp.ft);
+      const Lanes fn_linear = gp.fn - imp_n * dot(n, acc);
+      const Lanes fn = onlyWhere(gp.touching, lanes::max(Lanes(0.0), fn_linear));
+      if (!commit && kImplicit) {
+        const Mask pulls =
+            gp.touching && !gp.sticking && !gp.lifts && fn_linear < 0.0 && squaredNorm(w.ground_slide[slot]) > 0.0;
+        if (stdx::any_of(pulls)) {
+          w.slipped[i] = 1;
+          lifts = lifts || pulls;
+          gp.lifts = gp.lifts || pulls;
+        }
+      }
+      V3 ft = select(gp.sticking, gp.ft - imp_t * tangential(n, acc),
+                     kImplicit ? fn * w.ground_slide[slot] : gp.ft);
       const Lanes limit = cp.ground_friction * fn;
       const Lanes size = norm(ft);
       // Static friction exceeded: slide, with the force on the cone.
@@ -255,9 +298,24 @@ GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, b
       gp.must_slide = Mask(false);
       gp.redone = Mask(false);
       gp.must_touch = Mask(false);
+      gp.lifts = Mask(false);
     }
   }
-  return {violations, normals, landings};
+  return {violations, normals, landings, lifts};
+}
+
+}  // namespace
+
+void blockGroundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_slipped) {
+  if (m.options.sliding_friction_implicit)
+    groundContacts<true>(m, w, count, only_slipped);
+  else
+    groundContacts<false>(m, w, count, only_slipped);
+}
+
+GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit) {
+  return m.options.sliding_friction_implicit ? finishGroundContacts<true>(m, w, commit)
+                                             : finishGroundContacts<false>(m, w, commit);
 }
 
 void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<V6>& f_other) {

@@ -19,12 +19,15 @@ void blockGroundContacts(const Model& m, BlockWorkspace& w, lanes::Lanes& count,
 // keeps in it (it touches: the implicit terms change). Each marks its body
 // in w.slipped.
 struct GroundCorrections {
-  lanes::Mask slips = lanes::Mask(false), normals = lanes::Mask(false), landings = lanes::Mask(false);
+  lanes::Mask slips = lanes::Mask(false), normals = lanes::Mask(false), landings = lanes::Mask(false),
+              lifts = lanes::Mask(false);
 };
 
 // After an ABA: the vertices' actual forces; sticking vertices beyond the
 // friction cone are marked must_slide, and sliding ones take this step's
-// normal force for their friction, once (Options::sliding_friction_this_step).
+// normal force for their friction, once (Options::sliding_friction_this_step),
+// or lose their friction where the solve left that force pulling
+// (Options::sliding_friction_implicit: lifts).
 // With commit, writes the persistent state the next step starts from.
 GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit);
 

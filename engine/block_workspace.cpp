@@ -13,6 +13,7 @@ BlockWorkspaceT<L>::BlockWorkspaceT(const Model& m)
     gp.fn = 0.0;
     for (int k = 0; k < 3; ++k) gp.onset.e[k] = 0.0;
   }
+  if (m.options.sliding_friction_implicit) ground_slide.assign(m.numGroundPoints(), algebra::zero3<L>());
 }
 
 template struct BlockWorkspaceT<lanes::LanesD>;

@@ -67,6 +67,10 @@ struct BlockWorkspaceT : TreeData<L> {
     // A vertex in the ground that the step's start judged leaving, but whose
     // new velocity keeps it in: switched on by blockFinishGroundContacts.
     Mask must_touch;
+    // Under the implicit sliding law: a sliding vertex whose implicit normal
+    // force came out pulling, so its friction (mu times it) would push along
+    // the slip; it slides without friction for the step.
+    Mask lifts;
     L depth, vn;  // depth and normal speed at the step's start (depth < 0 where not computed)
   };
   std::vector<V3> anchor;
@@ -76,6 +80,10 @@ struct BlockWorkspaceT : TreeData<L> {
   L ground_offset;
   std::vector<L> ground_mode, ground_force;
   std::vector<GroundPoint> ground_points;
+  // Per ground point, only under Options::sliding_friction_implicit (else
+  // empty, so the default law's points stay small): the friction per newton
+  // of normal force of a sliding vertex (0 elsewhere).
+  std::vector<V3> ground_slide;
   // Per body: 1 when one of its vertices was found beyond the friction cone
   // by the last blockFinishGroundContacts without commit, in any lane.
   std::vector<unsigned char> slipped;

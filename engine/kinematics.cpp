@@ -12,7 +12,7 @@ template <class T>
 TreeData<T>::TreeData(const Model& m)
     : TreeState<T>(m), R(m.numBodies()), p(m.numBodies()), I(m.numBodies()), IA(m.numBodies()),
       implicit_body(m.numBodies()), has_implicit(m.numBodies(), 1), v(m.numBodies()), c(m.numBodies()), pA(m.numBodies()), U(m.numBodies()),
-      a(m.numBodies()), f_ext(m.numBodies()), D(m.numBodies()), u(m.numBodies()), bias_v(m.numBodies()),
+      a(m.numBodies()), f_ext(m.numBodies()), W(m.options.sliding_friction_implicit ? m.numBodies() : 0), D(m.numBodies()), u(m.numBodies()), bias_v(m.numBodies()),
       Iac(m.numBodies()), invD(m.numBodies()), S(m.numJoints()),
       tau(m.numJoints()), implicit(m.numJoints()), qdd(m.numJoints()) {}
 

@@ -69,6 +69,12 @@ struct Options {
   // the step's normal force differs from the one it used). Not the default:
   // docs/agreement.md says what it gains and what it costs.
   bool sliding_friction_this_step = false;
+  // Or (true) mu times the normal force at the step's end, in the solve: a
+  // sliding vertex's force is (n + mu d)(fn - (h c + h^2 k) n.a), d the
+  // friction's direction, a non-symmetric implicit term in the articulated
+  // pass; one the solve leaves pulling slides without friction for the step.
+  // Not with sliding_friction_this_step; not the default: docs/agreement.md.
+  bool sliding_friction_implicit = false;
   // A vertex in the ground that the step's start judged leaving is switched
   // on when the step's new velocity keeps its spring-damper pushing (true,
   // through a corrective pass), or left free for the step (false: as before;

@@ -41,9 +41,13 @@ struct TreeData : TreeState<T> {
   // ground law clears it for bodies far from the ground), so the passes skip it.
   std::vector<unsigned char> has_implicit;
   std::vector<algebra::V6<T>> v, c, pA, U, a, f_ext;
+  // Per body: W = IA^T S (the row S^T IA), only when the implicit terms are
+  // not symmetric (Options::sliding_friction_implicit); else empty: W is U.
+  std::vector<algebra::V6<T>> W;
   std::vector<T> D, u;
   // The pass's terms that do not depend on forces, kept for a pass that
-  // changes only forces: v x* I v, Ia c, 1 / D, the root's Cholesky factor.
+  // changes only forces: v x* I v, Ia c, 1 / D, the root's Cholesky factor
+  // (its LU factor when the implicit terms are not symmetric).
   std::vector<algebra::V6<T>> bias_v, Iac;
   std::vector<T> invD;
   algebra::M6<T> root_factor;

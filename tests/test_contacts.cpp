@@ -94,8 +94,8 @@ TEST_P(GroundContact, StaticFrictionHoldsOnA20DegreeIncline) {
   EXPECT_LT(creep, 1e-3);
 }
 
-TEST_P(GroundContact, SlidingBoxDeceleratesAtMuG) {
-  const Model m = freeBox(options());
+void expectSlidingBoxDeceleratesAtMuG(const Options& o) {
+  const Model m = freeBox(o);
   Sim sim(m, boxAt(m, Vec3(0, 0, 0.04)));
   for (int k = 0; k < 300; ++k) sim.step();  // settle
   // Kick it to 1 m/s along x, keeping its contact state.
@@ -115,6 +115,14 @@ TEST_P(GroundContact, SlidingBoxDeceleratesAtMuG) {
   EXPECT_NEAR(decel / (kMu * kG), 1.0, 0.02);
   EXPECT_NEAR(stop / (1.0 / (2 * kMu * kG)), 1.0, 0.02);
   EXPECT_LT(std::abs(sim.state().v.x()), 1e-3);  // stopped, and stays
+}
+
+TEST_P(GroundContact, SlidingBoxDeceleratesAtMuG) { expectSlidingBoxDeceleratesAtMuG(options()); }
+
+TEST_P(GroundContact, SlidingBoxDeceleratesAtMuGUnderTheImplicitLaw) {
+  Options o = options();
+  o.sliding_friction_implicit = true;
+  expectSlidingBoxDeceleratesAtMuG(o);
 }
 
 // Grounds 10 and 100 times stiffer than shipped, where h^2 k is above twice a
@@ -148,13 +156,16 @@ TEST_P(GroundContact, AStiffGroundHoldsAndBrakesTheBox) {
   }
 }
 
-// Options::sliding_friction_this_step: Coulomb friction is mu times the
-// normal force of the same step. A box sliding at 1 m/s is pressed with 4 g
-// from one step on: it must lose mu 4 g h of speed a step from that step on.
-// With the last step's normal force (the default) the first step brakes with
-// 1 g, so 5 steps lose 15 % too little.
-double speedLostWhenPressed(Options o, bool this_step) {
-  o.sliding_friction_this_step = this_step;
+// Options::sliding_friction_this_step and sliding_friction_implicit:
+// Coulomb friction is mu times the normal force of the same step. A box
+// sliding at 1 m/s is pressed with 4 g from one step on: it must lose
+// mu 4 g h of speed a step from that step on. With the last step's normal
+// force (the default) the first step brakes with 1 g, so 5 steps lose 15 %
+// too little.
+enum class SlidingNormal { LastStep, ThisStep, Implicit };
+double speedLostWhenPressed(Options o, SlidingNormal law) {
+  o.sliding_friction_this_step = law == SlidingNormal::ThisStep;
+  o.sliding_friction_implicit = law == SlidingNormal::Implicit;
   Model m = freeBox(o);
   Sim sim(m, boxAt(m, Vec3(0, 0, 0.04)));
   for (int k = 0; k < 300; ++k) sim.step();  // settle
@@ -168,11 +179,16 @@ double speedLostWhenPressed(Options o, bool this_step) {
 }
 
 TEST_P(GroundContact, SlidingFrictionUsesThisStepsNormalForce) {
-  const double now = speedLostWhenPressed(options(), true), before = speedLostWhenPressed(options(), false);
-  std::printf("pressed with 4 g while sliding: speed lost in 5 steps / (mu 4 g 5 h) = %.4f (last step's normal: %.4f)\n",
-              now, before);
+  const double now = speedLostWhenPressed(options(), SlidingNormal::ThisStep),
+               implicit = speedLostWhenPressed(options(), SlidingNormal::Implicit),
+               before = speedLostWhenPressed(options(), SlidingNormal::LastStep);
+  std::printf(
+      "pressed with 4 g while sliding: speed lost in 5 steps / (mu 4 g 5 h) = %.4f, implicit %.4f (last step's "
+      "normal: %.4f)\n",
+      now, implicit, before);
   EXPECT_NEAR(now, 1.0, 0.02);
-  EXPECT_NEAR(before, 1.0 - 3.0 / 20.0, 0.02);  // the test tells the two laws apart
+  EXPECT_NEAR(implicit, 1.0, 0.02);
+  EXPECT_NEAR(before, 1.0 - 3.0 / 20.0, 0.02);  // the test tells the laws apart
 }
 
 // Contact must not add energy: from the last step before the box touches,

@@ -48,11 +48,9 @@ bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
 
 class Determinism : public BothPrecisions {};
 
-TEST_P(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {
-  ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
-  r.model = inPrecision(r.model);
+void expectTheSameBitsWhateverThreadsBatchOrNeighbours(const ubot::Robot& r, Precision p) {
   const int per_lane = r.model.numJoints() + 7, steps = 1500;
-  std::vector<int> three_blocks(2 * BatchState::blockWidth(GetParam()) + 1);  // the last one padded
+  std::vector<int> three_blocks(2 * BatchState::blockWidth(p) + 1);  // the last one padded
   for (int l = 0; l < static_cast<int>(three_blocks.size()); ++l) three_blocks[l] = l;
   std::vector<double> one_thread, two_threads;
   {
@@ -77,6 +75,20 @@ TEST_P(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {
   EXPECT_TRUE(sameBits(lane(wide, 37, per_lane), alone)) << "lane 37 of 64 vs alone";
   // And the lanes really differ: the test would notice a mix-up.
   EXPECT_FALSE(sameBits(lane(two_threads, 4, per_lane), alone));
+}
+
+TEST_P(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {
+  ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
+  r.model = inPrecision(r.model);
+  expectTheSameBitsWhateverThreadsBatchOrNeighbours(r, GetParam());
+}
+
+// The implicit sliding law's non-symmetric terms and LU root solve too.
+TEST_P(Determinism, TheImplicitSlidingLawGivesTheSameBitsWhateverThreadsBatchOrNeighbours) {
+  ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
+  r.model = inPrecision(r.model);
+  r.model.options.sliding_friction_implicit = true;
+  expectTheSameBitsWhateverThreadsBatchOrNeighbours(r, GetParam());
 }
 
 UBOT_IN_BOTH_PRECISIONS(Determinism);

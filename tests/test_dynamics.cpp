@@ -105,6 +105,50 @@ TEST_P(WormDynamics, RneaOfAbaReturnsTau) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// Implicit terms act as a body force -C a (and a joint torque -k qdd), so
+// RNEA on the ABA's accelerations with those forces added gives back tau.
+// C not symmetric (the implicit sliding law's terms): the general pass
+// (W = IA^T S, an LU root solve) holds to round-off, the symmetric one not.
+double implicitResidual(DynCase& c, bool general) {
+  c.m.options.sliding_friction_implicit = general;
+  const Eigen::VectorXd tau = c.generalizedForce();
+  const Eigen::VectorXd a = c.abaAccel();
+  RobotAccel acc;
+  acc.root = a.head<6>();
+  acc.qdd.assign(a.data() + 6, a.data() + a.size());
+  TreeData<double> with_implicit = c.t;
+  for (int i = 0; i < c.m.numBodies(); ++i) with_implicit.f_ext[i] -= algebra::mul(c.t.implicit_body[i], c.t.a[i]);
+  Vec6 root;
+  std::vector<double> back;
+  recursiveNewtonEuler(c.m, with_implicit, acc, root, back);
+  Eigen::VectorXd expected = tau, got(tau.size());
+  got.head<6>() = root;
+  for (int j = 0; j < c.m.numJoints(); ++j) {
+    got[6 + j] = back[j];
+    expected[6 + j] -= c.t.implicit[j] * c.t.qdd[j];
+  }
+  return relErr(got, expected);
+}
+
+TEST_P(WormDynamics, AbaWithNonSymmetricImplicitTermsSatisfiesRnea) {
+  DynCase c(ubot::buildWorm(moduleDescription(), GetParam()).model);
+  std::mt19937_64 rng(23 + GetParam());
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double general = 0, symmetric = 1e9;
+  for (int trial = 0; trial < 20; ++trial) {
+    c.randomize(rng);
+    for (double& d : c.t.implicit) d = u(rng) > 0 ? 0.01 * (1 + u(rng)) : 0.0;
+    for (auto& C : c.t.implicit_body)
+      for (int r = 0; r < 6; ++r)
+        for (int k = 0; k < 6; ++k) C(r, k) = r == k ? 0.1 * (1.5 + u(rng)) : 0.01 * u(rng);
+    general = std::max(general, implicitResidual(c, true));
+    symmetric = std::min(symmetric, implicitResidual(c, false));
+  }
+  std::printf("worm-%d: residual %.3g (general pass), %.3g at least (symmetric pass)\n", GetParam(), general, symmetric);
+  EXPECT_LT(general, 1e-9);
+  EXPECT_GT(symmetric, 1e-6);  // the test tells the two passes apart
+}
+
 TEST_P(WormDynamics, MassMatrixIsSymmetricPositiveDefinite) {
   DynCase c(ubot::buildWorm(moduleDescription(), GetParam()).model);
   std::mt19937_64 rng(3);

@@ -75,6 +75,11 @@ TEST(ModuleFile, OptionalEngineSettingsReachTheOptions) {
   const ubot::ModuleDescription d = ubot::loadModuleDescription(writeTemp(j, "engine-settings.json"));
   EXPECT_DOUBLE_EQ(d.options.contact.stick_speed, 0.006);
   EXPECT_TRUE(d.options.sliding_friction_this_step);
+  EXPECT_FALSE(d.options.sliding_friction_implicit);
+  j["engine"]["sliding_normal"] = "implicit";
+  const ubot::ModuleDescription im = ubot::loadModuleDescription(writeTemp(j, "engine-implicit.json"));
+  EXPECT_FALSE(im.options.sliding_friction_this_step);
+  EXPECT_TRUE(im.options.sliding_friction_implicit);
 }
 
 TEST(ModuleFile, BadFilesNameTheFieldAndTheAllowedValues) {
@@ -124,3 +129,20 @@ TEST(ModuleFile, BadFilesNameTheFieldAndTheAllowedValues) {
 }
 
 }  // namespace
+
+// engine.sliding_normal = implicit: a sliding vertex whose step-end normal
+// force the linear solve makes pulling (its damper at the new speed, as it
+// leaves) slides without friction for the step, since mu times a pulling
+// force would speed the slip up. Four random worm-8 wave gaits (seed 7 of
+// docs/agreement.md's stability count) diverged within 1 s without it.
+TEST(ModuleFile, ImplicitSlidingGaitsThatDivergedWithPullingFrictionRun) {
+  json j = defaultFile();
+  j["engine"]["sliding_normal"] = "implicit";
+  const ubot::Robot r = ubot::buildWorm(ubot::loadModuleDescription(writeTemp(j, "implicit-sliding.json")), 8);
+  const std::vector<double> genes{0.308454344237747,  0.09307226215288203, -0.7060302162553027,
+                                  0.7041135527135811, 1.0900086775719349,  -0.4960503093359625,
+                                  0.7451969020613824, 1.0659723851495946,  3.124172824340749,
+                                  0.41850582389229185, 0.15777525081321472, -2.1629043846488094};
+  for (const ubot::EpisodeResult& e : ubot::runEpisodes(r, ubot::ControllerType::Wave, genes, 4, {1.0, 0.1}))
+    EXPECT_FALSE(e.failed) << "failed at " << e.failed_time << " s";
+}

@@ -14,6 +14,7 @@ constexpr EngineLaw kEngineLaws[] = {
     {"root_step", "com-follows-momentum", &engine::Options::com_follows_momentum},
     {"slip_onset", "breaking-force", &engine::Options::slip_onset_breaking_force},
     {"sliding_normal", "this-step", &engine::Options::sliding_friction_this_step},
+    {"sliding_normal", "implicit", &engine::Options::sliding_friction_implicit},
     {"landing", "new-velocity", &engine::Options::landing_by_new_velocity},
 };
 

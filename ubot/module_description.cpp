@@ -148,9 +148,11 @@ ModuleDescription parseModuleDescription(const std::string& text, const std::str
   if (eng.has("slip_onset"))
     o.slip_onset_breaking_force =
         eng.at("slip_onset").oneOf({"breaking-force", "slip-velocity"}, "slip onset") == "breaking-force";
-  if (eng.has("sliding_normal"))
-    o.sliding_friction_this_step =
-        eng.at("sliding_normal").oneOf({"this-step", "last-step"}, "sliding normal") == "this-step";
+  if (eng.has("sliding_normal")) {
+    const std::string normal = eng.at("sliding_normal").oneOf({"this-step", "last-step", "implicit"}, "sliding normal");
+    o.sliding_friction_this_step = normal == "this-step";
+    o.sliding_friction_implicit = normal == "implicit";
+  }
   if (eng.has("landing"))
     o.landing_by_new_velocity =
         eng.at("landing").oneOf({"new-velocity", "start-of-step"}, "landing") == "new-velocity";
