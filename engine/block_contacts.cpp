@@ -84,11 +84,11 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
   const V3 nb = broadcast(n);
   const double imp_n = h * cp.damping + h * h * cp.stiffness;
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
-  constexpr bool implicit_slide = kImplicit;
   // Sized with the workspace when the model has the law; once here if it was
   // switched on after.
-  if (implicit_slide && w.ground_slide.size() != w.ground_points.size())
-    w.ground_slide.assign(w.ground_points.size(), zero3());
+  if constexpr (kImplicit)
+    if (w.ground_slide.size() != w.ground_points.size())
+      w.ground_slide.assign(w.ground_points.size(), zero3());
   for (int i = 0; i < m.numBodies(); ++i) {
     if (only_slipped && !w.slipped[i]) continue;
     w.f_ground[i] = zero6();
@@ -109,7 +109,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
     const Lanes centre_depth = w.ground_offset - dot(n, centre + w.origin);
     if (stdx::all_of(centre_depth + radius + reach < 0.0)) {
       for (int k = 0; k < 8; ++k) clearPoint(w.ground_points[8 * b + k]);
-      if constexpr (implicit_slide)
+      if constexpr (kImplicit)
         for (int k = 0; k < 8; ++k) w.ground_slide[8 * b + k] = zero3();
       continue;
     }
@@ -124,7 +124,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
       const Lanes rough_depth = centre_depth - sign.x() * rise.e[0] - sign.y() * rise.e[1] - sign.z() * rise.e[2];
       if (stdx::all_of(rough_depth + reach < 0.0)) {
         clearPoint(gp);
-        if constexpr (implicit_slide) w.ground_slide[slot] = zero3();
+        if constexpr (kImplicit) w.ground_slide[slot] = zero3();
         continue;
       }
       const V3 x = centre + mul(R, boxCorner(box.half, k));  // in L
@@ -169,13 +169,13 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
       // Implicit law: mu times the normal force at the step's end, along the
       // same direction: mu d (fn - imp_n n.a), its explicit part here.
       V3 slide = zero3();
-      if constexpr (implicit_slide) {
+      if constexpr (kImplicit) {
         const Mask slides = touching && !sticking && !gp.lifts;
         slide = select(slides && breaks, (cp.ground_friction / select(breaks, onset, Lanes(1.0))) * gp.onset,
                        select(slides && moving, (-cp.ground_friction / select(moving, speed, Lanes(1.0))) * vt, zero3()));
       }
       const V3 ft = select(sticking, ft_stick,
-                           select(touching, implicit_slide ? onlyWhere(touching, fn) * slide : ft_slide, zero3()));
+                           select(touching, kImplicit ? onlyWhere(touching, fn) * slide : ft_slide, zero3()));
       gp.touching = touching;
       gp.sticking = sticking;
       gp.x = x;
@@ -185,14 +185,14 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
       gp.anchor = anchor;
       gp.fn = onlyWhere(touching, fn);
       gp.ft = ft;
-      if constexpr (implicit_slide) w.ground_slide[slot] = slide;
+      if constexpr (kImplicit) w.ground_slide[slot] = slide;
       gp.slipping = touching && !sticking && speed >= cp.stick_speed;
       if (stdx::none_of(touching)) continue;
       count += maskToLanes(touching);
       const V6 f = pointForce(x, gp.fn * nb + ft);
       for (int e = 0; e < 6; ++e) w.f_ground[i].e[e] += onlyWhere(touching, f.e[e]);
       addPointImplicit(w.implicit_body[i], x, n, onlyWhere(touching, Lanes(imp_n)), onlyWhere(sticking, Lanes(imp_t)));
-      if constexpr (implicit_slide) addPointImplicitOuter(w.implicit_body[i], x, slide, n, Lanes(imp_n));
+      if constexpr (kImplicit) addPointImplicitOuter(w.implicit_body[i], x, slide, n, Lanes(imp_n));
       w.has_implicit[i] = 1;
     }
   }
@@ -207,7 +207,7 @@ GroundCorrections finishGroundContacts(const Model& m, BlockWorkspace& w, bool c
   const double imp_n = h * cp.damping + h * h * cp.stiffness;
   const double imp_t = h * cp.tangent_damping + h * h * cp.tangent_stiffness;
   const bool this_step = o.sliding_friction_this_step;
-  Mask violations(false), normals(false), landings(false), lifts(false);
+  Mask violations(false), normals(false), landings(false);
   if (!commit) std::fill(w.slipped.begin(), w.slipped.end(), 0);
   for (int b = 0; b < m.numBoxes(); ++b) {
     const int i = m.boxes[b].body;
@@ -252,9 +252,9 @@ GroundCorrections finishGroundContacts(const Model& m, BlockWorkspace& w, bool c
       if (!commit && kImplicit) {
         const Mask pulls =
             gp.touching && !gp.sticking && !gp.lifts && fn_linear < 0.0 && squaredNorm(w.ground_slide[slot]) > 0.0;
-        if (stdx::any_of(pulls)) {
+        if (stdx::any_of(pulls)) {  // redone as a slip is: ground law for the body, whole pass
           w.slipped[i] = 1;
-          lifts = lifts || pulls;
+          violations = violations || pulls;
           gp.lifts = gp.lifts || pulls;
         }
       }
@@ -301,7 +301,7 @@ GroundCorrections finishGroundContacts(const Model& m, BlockWorkspace& w, bool c
       gp.lifts = Mask(false);
     }
   }
-  return {violations, normals, landings, lifts};
+  return {violations, normals, landings};
 }
 
 }  // namespace

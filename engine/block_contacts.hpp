@@ -13,21 +13,21 @@ namespace engine {
 void blockGroundContacts(const Model& m, BlockWorkspace& w, lanes::Lanes& count, bool only_slipped = false);
 
 // What blockFinishGroundContacts found wrong, per lane: a sticking vertex
-// beyond the friction cone (it slides: the implicit terms change), a sliding
+// beyond the friction cone (it slides: the implicit terms change; with it,
+// under the implicit sliding law, a sliding vertex left pulling), a sliding
 // vertex whose friction used a normal force the step did not give it (its
 // forces alone change), a free vertex in the ground that the new velocity
 // keeps in it (it touches: the implicit terms change). Each marks its body
 // in w.slipped.
 struct GroundCorrections {
-  lanes::Mask slips = lanes::Mask(false), normals = lanes::Mask(false), landings = lanes::Mask(false),
-              lifts = lanes::Mask(false);
+  lanes::Mask slips = lanes::Mask(false), normals = lanes::Mask(false), landings = lanes::Mask(false);
 };
 
 // After an ABA: the vertices' actual forces; sticking vertices beyond the
 // friction cone are marked must_slide, and sliding ones take this step's
 // normal force for their friction, once (Options::sliding_friction_this_step),
 // or lose their friction where the solve left that force pulling
-// (Options::sliding_friction_implicit: lifts).
+// (Options::sliding_friction_implicit: counted as slips).
 // With commit, writes the persistent state the next step starts from.
 GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, bool commit);
 

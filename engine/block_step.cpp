@@ -245,7 +245,7 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   for (int pass = 1; pass < kMaxPasses; ++pass) {
     const GroundCorrections ground =
         m.options.ground ? blockFinishGroundContacts(m, w, false) : GroundCorrections{};
-    const Mask slips = ground.slips || ground.lifts, normals = ground.normals, landings = ground.landings;
+    const Mask slips = ground.slips, normals = ground.normals, landings = ground.landings;
     const Mask limits = blockMissedLimits(m, w);
     const Mask pushes = blockCorrectSelfContacts(m, w, live, f_other);
     if (stdx::none_of(slips || normals || landings || limits || pushes)) break;

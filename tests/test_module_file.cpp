@@ -128,8 +128,6 @@ TEST(ModuleFile, BadFilesNameTheFieldAndTheAllowedValues) {
   EXPECT_THROW(ubot::loadModuleDescription(path), ubot::InputError);
 }
 
-}  // namespace
-
 // engine.sliding_normal = implicit: a sliding vertex whose step-end normal
 // force the linear solve makes pulling (its damper at the new speed, as it
 // leaves) slides without friction for the step, since mu times a pulling
@@ -146,3 +144,5 @@ TEST(ModuleFile, ImplicitSlidingGaitsThatDivergedWithPullingFrictionRun) {
   for (const ubot::EpisodeResult& e : ubot::runEpisodes(r, ubot::ControllerType::Wave, genes, 4, {1.0, 0.1}))
     EXPECT_FALSE(e.failed) << "failed at " << e.failed_time << " s";
 }
+
+}  // namespace
