@@ -30,7 +30,7 @@ void runPart(benchmark::State& st, const Part& part) {
   const ubot::Robot& r = bench::worm(modules);
   engine::BatchState s = bench::warmBatch(r, bench::wormGenes(r, lanes), lanes, bench::kWarmSeconds);
   for (auto _ : st) {
-    for (BlockWorkspace& w : s.scratch) part(r.model, w);
+    for (BlockWorkspace& w : s.workspaces<engine::lanes::LanesD>()) part(r.model, w);
     benchmark::ClobberMemory();
   }
   st.counters["robot_calls/s"] = benchmark::Counter(static_cast<double>(st.iterations()) * lanes,
@@ -40,7 +40,7 @@ void runPart(benchmark::State& st, const Part& part) {
 int boxBoxDetection(const engine::Model& m, BlockWorkspace& w) {
   engine::BoxContact out[engine::kMaxBoxContacts];
   int points = 0;
-  std::vector<engine::lanes::V3>& centre = w.box_centre;  // the block's own scratch: no allocation
+  auto& centre = w.box_centre;  // the block's own scratch: no allocation
   for (int b = 0; b < m.numBoxes(); ++b)
     centre[b] = engine::lanes::mul(w.R[m.boxes[b].body], m.boxes[b].pose.p) + w.p[m.boxes[b].body];
   for (const auto& [ia, ib] : m.box_pairs) {

@@ -47,7 +47,11 @@ EvolveBench runEvolveBench(const EvolveBenchCase& c) {
     evolution.evolve();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const long batch = static_cast<long>(evolution.pooledRuns()) * particles;
-    const double lanes = static_cast<double>((batch + width - 1) / width * width) / static_cast<double>(batch);
+    int stepped = 0;
+    for (const engine::PlannedBlock& p : engine::planBlocks(static_cast<int>(batch), static_cast<int>(width),
+                                                            evolution.batchThreads()).blocks)
+      stepped += p.width;
+    const double lanes = static_cast<double>(stepped) / static_cast<double>(batch);
     b.rows.push_back(
         {threads, evolution.concurrentRuns(), evolution.pooledRuns(), lanes, wall, static_cast<double>(b.episodes) / wall});
   }
@@ -70,7 +74,9 @@ std::string evolveBenchText(const EvolveBenchCase& c, const EvolveBench& b) {
                   r.episodes_per_s / b.rows.front().episodes_per_s);
     s << line;
   }
-  std::snprintf(line, sizeof line, "(lanes/episode: SIMD lanes stepped per episode, in whole blocks of %d)\n",
+  std::snprintf(line, sizeof line,
+                "(lanes/episode: SIMD lanes stepped per episode, in blocks of %d lanes and short ones of half or a "
+                "quarter)\n",
                 engine::BatchState::blockWidth(ubot::parsePrecision(c.options.precision, "--precision")));
   s << line;
   return s.str();

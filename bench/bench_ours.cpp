@@ -12,7 +12,7 @@ namespace bench {
 namespace {
 
 // One COG sample, at the end: the distance is all the bench needs.
-ubot::EpisodeSettings episodeSettings(const BenchCase& c) { return {c.seconds, c.seconds}; }
+ubot::EpisodeSettings episodeSettings(const BenchCase& c) { return {c.seconds, c.seconds, c.threads}; }
 
 }  // namespace
 

@@ -15,7 +15,9 @@
 namespace {
 
 double contactSum(const engine::BatchState& s) {
-  return std::accumulate(s.contact_points.begin(), s.contact_points.end(), 0.0);
+  double sum = 0;
+  for (int l = 0; l < s.lanes; ++l) sum += s.contactPoints(l);
+  return sum;
 }
 
 void stepIn(benchmark::State& st, engine::Precision precision) {
@@ -24,7 +26,7 @@ void stepIn(benchmark::State& st, engine::Precision precision) {
   ubot::Robot r = bench::worm(modules);
   r.model.options.precision = precision;
   const std::vector<double> genes = bench::wormGenes(r, batch);
-  engine::BatchState s = bench::warmBatch(r, genes, batch, bench::kWarmSeconds);
+  engine::BatchState s = bench::warmBatch(r, genes, batch, bench::kWarmSeconds, static_cast<int>(st.range(2)));
   const double contacts0 = contactSum(s);
   const engine::PassCounts p0 = engine::passCounts(s);
   for (auto _ : st) {

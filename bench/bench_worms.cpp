@@ -37,8 +37,9 @@ void setTargets(const ubot::Robot& r, const std::vector<double>& genes, engine::
   }
 }
 
-engine::BatchState warmBatch(const ubot::Robot& r, const std::vector<double>& genes, int batch, double seconds) {
-  engine::BatchState s(r.model, batch);
+engine::BatchState warmBatch(const ubot::Robot& r, const std::vector<double>& genes, int batch, double seconds,
+                             int threads) {
+  engine::BatchState s(r.model, batch, threads);
   for (int l = 0; l < batch; ++l) s.set(r.model, l, r.rest);
   for (long k = std::lround(seconds / r.model.options.dt); k > 0; --k) {
     setTargets(r, genes, s);

@@ -18,6 +18,7 @@ std::vector<double> wormGenes(const ubot::Robot& r, int batch);
 void setTargets(const ubot::Robot& r, const std::vector<double>& genes, engine::BatchState& s);
 
 // A batch from rest in the zero pose, stepped for `seconds`.
-engine::BatchState warmBatch(const ubot::Robot& r, const std::vector<double>& genes, int batch, double seconds);
+engine::BatchState warmBatch(const ubot::Robot& r, const std::vector<double>& genes, int batch, double seconds,
+                             int threads = 1);
 
 }  // namespace bench

@@ -72,20 +72,14 @@ V6<T> solveSpd(const M6<T>& A, const V6<T>& b) {
   return choleskySolve(L, b);
 }
 
-template void choleskyFactor(const M6<double>&, M6<double>&);
-template void choleskyFactor(const M6<lanes::LanesD>&, M6<lanes::LanesD>&);
-template void choleskyFactor(const M6<lanes::LanesF>&, M6<lanes::LanesF>&);
-template V6<double> choleskySolve(const M6<double>&, const V6<double>&);
-template V6<lanes::LanesD> choleskySolve(const M6<lanes::LanesD>&, const V6<lanes::LanesD>&);
-template V6<lanes::LanesF> choleskySolve(const M6<lanes::LanesF>&, const V6<lanes::LanesF>&);
-template void luFactor(const M6<double>&, M6<double>&);
-template void luFactor(const M6<lanes::LanesD>&, M6<lanes::LanesD>&);
-template void luFactor(const M6<lanes::LanesF>&, M6<lanes::LanesF>&);
-template V6<double> luSolve(const M6<double>&, const V6<double>&);
-template V6<lanes::LanesD> luSolve(const M6<lanes::LanesD>&, const V6<lanes::LanesD>&);
-template V6<lanes::LanesF> luSolve(const M6<lanes::LanesF>&, const V6<lanes::LanesF>&);
-template V6<double> solveSpd(const M6<double>&, const V6<double>&);
-template V6<lanes::LanesD> solveSpd(const M6<lanes::LanesD>&, const V6<lanes::LanesD>&);
-template V6<lanes::LanesF> solveSpd(const M6<lanes::LanesF>&, const V6<lanes::LanesF>&);
+#define UBOT_ALGEBRA(T)                                   \
+  template void choleskyFactor(const M6<T>&, M6<T>&);     \
+  template V6<T> choleskySolve(const M6<T>&, const V6<T>&); \
+  template void luFactor(const M6<T>&, M6<T>&);           \
+  template V6<T> luSolve(const M6<T>&, const V6<T>&);     \
+  template V6<T> solveSpd(const M6<T>&, const V6<T>&);
+UBOT_ALGEBRA(double)
+UBOT_FOR_EACH_LANES(UBOT_ALGEBRA)
+#undef UBOT_ALGEBRA
 
 }  // namespace engine::algebra

@@ -277,11 +277,7 @@ using algebra::setZero;
 using algebra::solveSpd;
 using algebra::spatial;
 using algebra::squaredNorm;
-#ifdef UBOT_FLOAT_LANES
-inline namespace f32 {
-#else
-inline namespace f64 {
-#endif
+inline namespace UBOT_LANES_NS {
 using V3 = algebra::V3<Lanes>;
 using M3 = algebra::M3<Lanes>;
 using V6 = algebra::V6<Lanes>;
@@ -304,6 +300,6 @@ inline Vec6 lane(const V6& a, int l) {
   for (int i = 0; i < 6; ++i) r[i] = a.e[i][l];
   return r;
 }
-}  // namespace f32 / f64
+}  // namespace UBOT_LANES_NS
 
 }  // namespace engine::lanes

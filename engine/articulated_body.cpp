@@ -111,14 +111,12 @@ void articulatedBodyForward(const Model& m, TreeData<T>& t) {
   articulatedForces(m, t);
 }
 
-template void articulatedInertias(const Model&, TreeData<double>&);
-template void articulatedInertias(const Model&, TreeData<lanes::LanesD>&);
-template void articulatedInertias(const Model&, TreeData<lanes::LanesF>&);
-template void articulatedForces(const Model&, TreeData<double>&);
-template void articulatedForces(const Model&, TreeData<lanes::LanesD>&);
-template void articulatedForces(const Model&, TreeData<lanes::LanesF>&);
-template void articulatedBodyForward(const Model&, TreeData<double>&);
-template void articulatedBodyForward(const Model&, TreeData<lanes::LanesD>&);
-template void articulatedBodyForward(const Model&, TreeData<lanes::LanesF>&);
+#define UBOT_ARTICULATED_BODY(T)                                  \
+  template void articulatedInertias(const Model&, TreeData<T>&);  \
+  template void articulatedForces(const Model&, TreeData<T>&);    \
+  template void articulatedBodyForward(const Model&, TreeData<T>&);
+UBOT_ARTICULATED_BODY(double)
+UBOT_FOR_EACH_LANES(UBOT_ARTICULATED_BODY)
+#undef UBOT_ARTICULATED_BODY
 
 }  // namespace engine

@@ -1,45 +1,121 @@
 #include "batch_state.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace engine {
 
-BatchState::BatchState(const Model& m, int n)
-    : lanes(n), root_p(3, n), root_quat(4, n), root_w(3, n), root_v(3, n), q(m.numJoints(), n),
-      qd(m.numJoints(), n), target(m.numJoints(), n), torque(m.numJoints(), n),
-      anchor(3 * m.numGroundPoints(), n), ground_mode(m.numGroundPoints(), n),
-      ground_force(m.numGroundPoints(), n), momentum(6, n), momentum_valid(1, n), cog_offset(3, n), failed(n, 0),
-      failed_step(n, -1), contact_points(n, 0.0), precision(m.options.precision) {
+namespace {
+
+std::shared_ptr<const BlockPlan> makePlan(const Model& m, int n, int threads) {
   if (n < 1) throw std::invalid_argument("batch: needs at least one lane");
+  if (threads < 1) throw std::invalid_argument("batch: needs at least one thread");
+  return std::make_shared<const BlockPlan>(planBlocks(n, BatchState::blockWidth(m.options.precision), threads));
+}
+
+BlockKind kindOf(Precision p, int width) {
+  const int whole = BatchState::blockWidth(p);
+  const int k = width == whole ? 0 : width == whole / 2 ? 1 : 2;
+  return static_cast<BlockKind>((p == Precision::Float ? 3 : 0) + k);
+}
+
+}  // namespace
+
+Soa::Soa(int rows, std::shared_ptr<const BlockPlan> plan) : rows_(rows), plan_(std::move(plan)) {
+  constexpr std::size_t kLine = 64 / sizeof(double), kApart = kApartBytes / sizeof(double);
+  std::size_t size = 0;
+  for (const PlannedBlock& b : plan_->blocks) {
+    const std::size_t stride = (static_cast<std::size_t>(b.count) + kLine - 1) / kLine * kLine;
+    base_.push_back(size);
+    stride_.push_back(stride);
+    size += (static_cast<std::size_t>(rows) * stride + kApart - 1) / kApart * kApart;
+  }
+  data_.assign(size, 0.0);
+}
+
+BatchState::BatchState(const Model& m, int n, int threads)
+    : lanes(n), plan(makePlan(m, n, threads)), root_p(3, plan), root_quat(4, plan), root_w(3, plan),
+      root_v(3, plan), q(m.numJoints(), plan), qd(m.numJoints(), plan), target(m.numJoints(), plan),
+      torque(m.numJoints(), plan), anchor(3 * m.numGroundPoints(), plan), ground_mode(m.numGroundPoints(), plan),
+      ground_force(m.numGroundPoints(), plan), momentum(6, plan), momentum_valid(1, plan), cog_offset(3, plan),
+      failed(n, 0), failed_step(n, -1), precision(m.options.precision) {
   for (int l = 0; l < n; ++l) root_quat(0, l) = 1.0;
-  const int width = blockWidth(), blocks = (n + width - 1) / width;
-  const auto make = [&](auto& workspaces) {
-    workspaces.reserve(blocks);
-    for (int b = 0; b < blocks; ++b) workspaces.emplace_back(m);
-  };
-  if (precision == Precision::Float)
-    make(scratch_float);
-  else
-    make(scratch);
+  block_of_lane_.resize(n);
+  int counts[6] = {};
+  for (const PlannedBlock& p : plan->blocks) {
+    const BlockKind kind = kindOf(precision, p.width);
+    const int index = counts[static_cast<int>(kind)]++;
+    for (int l = p.first; l < p.first + p.count; ++l) block_of_lane_[l] = blocks();
+    blocks_.push_back({p.first, p.count, kind, index});
+  }
+  std::get<0>(scratch_).reserve(counts[0]);
+  std::get<1>(scratch_).reserve(counts[1]);
+  std::get<2>(scratch_).reserve(counts[2]);
+  std::get<3>(scratch_).reserve(counts[3]);
+  std::get<4>(scratch_).reserve(counts[4]);
+  std::get<5>(scratch_).reserve(counts[5]);
+  for (int k = 0; k < counts[0]; ++k) std::get<0>(scratch_).emplace_back(m);
+  for (int k = 0; k < counts[1]; ++k) std::get<1>(scratch_).emplace_back(m);
+  for (int k = 0; k < counts[2]; ++k) std::get<2>(scratch_).emplace_back(m);
+  for (int k = 0; k < counts[3]; ++k) std::get<3>(scratch_).emplace_back(m);
+  for (int k = 0; k < counts[4]; ++k) std::get<4>(scratch_).emplace_back(m);
+  for (int k = 0; k < counts[5]; ++k) std::get<5>(scratch_).emplace_back(m);
+}
+
+int BatchState::steppedLanes() const {
+  int n = 0;
+  for (const PlannedBlock& p : plan->blocks) n += p.width;
+  return n;
+}
+
+namespace {
+
+// f(the workspace of block b, in its lane type).
+template <class Scratch, class F>
+decltype(auto) withWorkspace(Scratch& scratch, BlockKind kind, int index, F f) {
+  switch (kind) {
+    case BlockKind::Double: return f(std::get<0>(scratch)[index]);
+    case BlockKind::DoubleHalf: return f(std::get<1>(scratch)[index]);
+    case BlockKind::DoubleQuarter: return f(std::get<2>(scratch)[index]);
+    case BlockKind::Float: return f(std::get<3>(scratch)[index]);
+    case BlockKind::FloatHalf: return f(std::get<4>(scratch)[index]);
+    case BlockKind::FloatQuarter: break;
+  }
+  return f(std::get<5>(scratch)[index]);
+}
+
+}  // namespace
+
+int BatchState::selfContacts(int l) const {
+  const Block& b = blocks_[block_of_lane_[l]];
+  return withWorkspace(scratch_, b.kind, b.index, [&](const auto& w) { return w.contacts[l - b.first]; });
+}
+
+double BatchState::contactPoints(int l) const {
+  const Block& b = blocks_[block_of_lane_[l]];
+  return withWorkspace(scratch_, b.kind, b.index, [&](const auto& w) { return w.contact_points[l - b.first]; });
 }
 
 template <class T>
 void BatchState::read(int first, int count, TreeState<T>& x) const {
+  const int b = block_of_lane_[first], k0 = first - blocks_[b].first;  // a block's lanes lie side by side
+  const auto load = [&](const Soa& a, int row) { return Soa::load<T>(a.block(b).row(row) + k0, count); };
   for (int k = 0; k < 3; ++k) {
-    x.root_p.e[k] = root_p.load<T>(k, first, count);
-    x.root_twist.e[k] = root_w.load<T>(k, first, count);
-    x.root_twist.e[3 + k] = root_v.load<T>(k, first, count);
+    x.root_p.e[k] = load(root_p, k);
+    x.root_twist.e[k] = load(root_w, k);
+    x.root_twist.e[3 + k] = load(root_v, k);
   }
-  for (int k = 0; k < 4; ++k) x.root_quat[k] = root_quat.load<T>(k, first, count);
+  for (int k = 0; k < 4; ++k) x.root_quat[k] = load(root_quat, k);
   for (int j = 0; j < q.rows(); ++j) {
-    x.q[j] = q.load<T>(j, first, count);
-    x.qd[j] = qd.load<T>(j, first, count);
+    x.q[j] = load(q, j);
+    x.qd[j] = load(qd, j);
   }
 }
 
-template void BatchState::read(int, int, TreeState<double>&) const;
-template void BatchState::read(int, int, TreeState<lanes::LanesD>&) const;
-template void BatchState::read(int, int, TreeState<lanes::LanesF>&) const;
+#define UBOT_BATCH_READ(T) template void BatchState::read(int, int, TreeState<T>&) const;
+UBOT_BATCH_READ(double)
+UBOT_FOR_EACH_LANES(UBOT_BATCH_READ)
+#undef UBOT_BATCH_READ
 
 RobotState BatchState::get(const Model& m, int l) const {
   TreeState<double> x(m);
@@ -74,10 +150,11 @@ void BatchState::set(const Model& m, int l, const RobotState& s) {
   for (int r = 0; r < 3; ++r) cog_offset(r, l) = 0.0;
   failed[l] = 0;
   failed_step[l] = -1;
-  contact_points[l] = 0.0;
+  const Block& b = blocks_[block_of_lane_[l]];
+  withWorkspace(scratch_, b.kind, b.index, [&](auto& w) { w.contact_points[l - b.first] = 0.0; });
 }
 
-PassCounts passCounts(const BatchState& s) {
+PassCounts BatchState::passCounts() const {
   PassCounts sum;
   auto add = [&](const PassCounts& c) {
     sum.steps += c.steps;
@@ -89,8 +166,8 @@ PassCounts passCounts(const BatchState& s) {
     sum.landings += c.landings;
     sum.lanes_needing += c.lanes_needing;
   };
-  for (const auto& w : s.scratch) add(w.pass_counts);
-  for (const auto& w : s.scratch_float) add(w.pass_counts);
+  std::apply([&](const auto&... kinds) { ((std::for_each(kinds.begin(), kinds.end(), [&](const auto& w) { add(w.pass_counts); })), ...); },
+             scratch_);
   return sum;
 }
 

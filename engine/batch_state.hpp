@@ -3,53 +3,54 @@
 // form: row k of a field holds that quantity for every lane (robot index
 // innermost), so one SIMD lane is one robot. It also owns the step's scratch.
 #include <cstdint>
+#include <memory>
 #include <new>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
+#include "apart.hpp"
+#include "block_plan.hpp"
 #include "block_workspace.hpp"
 #include "model.hpp"
 #include "robot_state.hpp"
 
 namespace engine {
 
-// Storage on cache-line boundaries.
+// Per-lane values, on kApartBytes boundaries. Indexed by lane, so short
+// blocks' lanes can share a line; they write them once a step (measured:
+// no cost).
 template <class T>
-struct CacheLineAllocator {
-  using value_type = T;
-  static constexpr std::align_val_t kAlign{64};
-  CacheLineAllocator() = default;
-  template <class U>
-  CacheLineAllocator(const CacheLineAllocator<U>&) {}
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlign); }
-  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
-};
-// Per-lane values that blocks write lane by lane: each block's lanes start
-// on a cache line of their own.
-template <class T>
-using LaneVector = std::vector<T, CacheLineAllocator<T>>;
+using LaneVector = ApartVector<T>;
 
-// rows x lanes doubles, lane index innermost. Each row starts on a cache
-// line and is padded to a whole number of float blocks, so that two blocks
-// stepped on two threads never write the same cache line (false sharing
-// cost a 2-block batch most of its second thread).
+// rows x lanes doubles, block-major: each block's rows together, lane
+// index innermost (a row of a block is its lanes side by side, on a cache
+// line of its own), and each block's rows kApartBytes from any other
+// block's. So two blocks stepped on two threads never touch each other's
+// lines, nor pages the prefetcher streams through (with blocks interleaved
+// row by row, two blocks on two threads ran at 1.6x one thread, 1.9x apart).
 class Soa {
  public:
-  Soa(int rows, int lanes)
-      : rows_(rows), stride_(paddedLanes(lanes)), data_(static_cast<std::size_t>(rows) * stride_, 0.0) {}
-  double& operator()(int row, int lane) { return data_[static_cast<std::size_t>(row) * stride_ + lane]; }
-  double operator()(int row, int lane) const { return data_[static_cast<std::size_t>(row) * stride_ + lane]; }
-  double* row(int r) { return data_.data() + static_cast<std::size_t>(r) * stride_; }
-  const double* row(int r) const { return data_.data() + static_cast<std::size_t>(r) * stride_; }
+  Soa(int rows, std::shared_ptr<const BlockPlan> plan);
+  double& operator()(int row, int lane) { return data_[index(row, lane)]; }
+  double operator()(int row, int lane) const { return data_[index(row, lane)]; }
   int rows() const { return rows_; }
 
-  // Row r of lanes [first, first + count): T = double reads lane `first`
-  // alone; T = Lanes a block, whose padding lanes past `count` repeat lane
-  // `first` (they are stepped and thrown away).
+  // Block b's rows: row r's lanes at p + r * stride.
+  template <class P>
+  struct RowsOf {
+    P* p;
+    std::size_t stride;
+    P* row(int r) const { return p + static_cast<std::size_t>(r) * stride; }
+  };
+  RowsOf<double> block(int b) { return {data_.data() + base_[b], stride_[b]}; }
+  RowsOf<const double> block(int b) const { return {data_.data() + base_[b], stride_[b]}; }
+
+  // The `count` lanes of one block from p on: T = double reads the first
+  // alone; T = Lanes a block, whose padding lanes past `count` repeat the
+  // first (they are stepped and thrown away).
   template <class T>
-  T load(int r, int first, int count) const {
-    const double* p = row(r) + first;
+  static T load(const double* p, int count) {
     if constexpr (std::is_same_v<T, double>) {
       return p[0];
     } else {
@@ -64,20 +65,34 @@ class Soa {
   }
 
  private:
-  static int paddedLanes(int lanes) {
-    const int w = lanes::kFloatWidth;
-    return (lanes + w - 1) / w * w;
+  std::size_t index(int row, int lane) const {
+    const int b = plan_->block_of_lane[lane];
+    return base_[b] + static_cast<std::size_t>(row) * stride_[b] + static_cast<std::size_t>(lane - plan_->blocks[b].first);
   }
-  int rows_, stride_;
+  int rows_;
+  std::shared_ptr<const BlockPlan> plan_;
+  std::vector<std::size_t> base_, stride_;  // per block, in doubles
   LaneVector<double> data_;
 };
 
-struct BatchState {
-  BatchState(const Model& m, int lanes);
+// The lane type of a block: a whole register, half of one or a quarter, in
+// each precision (lanes.hpp; UBOT_BLOCK_KIND is this order).
+enum class BlockKind : std::uint8_t { Double, DoubleHalf, DoubleQuarter, Float, FloatHalf, FloatQuarter };
+
+// Aligned so that no other object shares its lines: the blocks' threads
+// read its fields at every step, and a batch on the caller's stack beside
+// the caller's busy frames cost one batch on 2 threads a fifth of its speed
+// (1.57x one thread's rate for two blocks, 1.97x apart).
+struct alignas(kApartBytes) BatchState {
+  // threads: how many threads the batch is meant to keep busy on its own
+  // (planBlocks); the results do not depend on it.
+  BatchState(const Model& m, int lanes, int threads = 1);
 
   int lanes;
   double time = 0;  // s, the same for every lane
   long steps = 0;
+  // Its blocks and where each lane sits in a row.
+  std::shared_ptr<const BlockPlan> plan;
   // Generalized state (RobotState's fields, lane-major).
   Soa root_p, root_quat, root_w, root_v, q, qd;  // quat rows: w, x, y, z
   // Inputs, set before each step: servo targets (rad) and extra joint torques (N m).
@@ -94,32 +109,61 @@ struct BatchState {
   // (docs/engine.md, "Momentum").
   Soa cog_offset;
   // Per lane: failure (NaN or runaway speed; the lane is then frozen) and the
-  // step it happened at, and the running count of ground + self contact points.
+  // step it happened at.
   LaneVector<std::uint8_t> failed;
   LaneVector<long> failed_step;
-  LaneVector<double> contact_points;
-  // Scratch for the step, one workspace per block of blockWidth() lanes
-  // (one SIMD lane each; blocks run in parallel), in the model's precision:
-  // `scratch` for double, `scratch_float` for float, the other one empty.
-  // Never resized after construction.
-  std::vector<BlockWorkspaceT<lanes::LanesD>> scratch;
-  std::vector<BlockWorkspaceT<lanes::LanesF>> scratch_float;
   Precision precision;
-  int blocks() const { return static_cast<int>(scratch.size() + scratch_float.size()); }
-  int blockWidth() const { return blockWidth(precision); }
+
+  // The blocks (planBlocks), each with its kind and its workspace: the
+  // step's scratch, in the block's lane type (never resized after
+  // construction).
+  struct Block {
+    int first = 0, count = 0;  // lanes [first, first + count)
+    BlockKind kind = BlockKind::Double;
+    int index = 0;             // in workspaces<its lane type>()
+  };
+  int blocks() const { return static_cast<int>(blocks_.size()); }
+  const Block& block(int b) const { return blocks_[b]; }
+  int blockOfLane(int lane) const { return block_of_lane_[lane]; }
+  // Lanes of a whole block: one register of doubles, or twice as many floats.
   static int blockWidth(Precision p) { return p == Precision::Float ? lanes::kFloatWidth : lanes::kDoubleWidth; }
+  // SIMD lanes the blocks step (padding included).
+  int steppedLanes() const;
+  template <class L>
+  ApartVector<BlockWorkspaceT<L>>& workspaces() {
+    return std::get<ApartVector<BlockWorkspaceT<L>>>(scratch_);
+  }
+  template <class L>
+  const ApartVector<BlockWorkspaceT<L>>& workspaces() const {
+    return std::get<ApartVector<BlockWorkspaceT<L>>>(scratch_);
+  }
+  // Lane l's box-box contact points in the last step, and its running count
+  // of ground + box-box contact points (kept in its block's workspace: a
+  // block writes only its own lines).
+  int selfContacts(int lane) const;
+  double contactPoints(int lane) const;
 
   // The generalized state of lanes [first, first + count) (Soa::load): the
   // one way a lane's state is read, by the step (T = lanes), by observers
   // and by get (T = double).
   template <class T>
   void read(int first, int count, TreeState<T>& x) const;
+  // The pass counts of every block, summed.
+  PassCounts passCounts() const;
   RobotState get(const Model& m, int lane) const;
   // Sets a lane's state and clears its contact state and failure.
   void set(const Model& m, int lane, const RobotState& s);
+
+ private:
+  std::vector<Block> blocks_;
+  std::vector<int> block_of_lane_;
+  std::tuple<ApartVector<BlockWorkspaceT<lanes::LanesD>>, ApartVector<BlockWorkspaceT<lanes::LanesDHalf>>,
+             ApartVector<BlockWorkspaceT<lanes::LanesDQuarter>>, ApartVector<BlockWorkspaceT<lanes::LanesF>>,
+             ApartVector<BlockWorkspaceT<lanes::LanesFHalf>>, ApartVector<BlockWorkspaceT<lanes::LanesFQuarter>>>
+      scratch_;
 };
 
 // The pass counts of every block of s, summed.
-PassCounts passCounts(const BatchState& s);
+inline PassCounts passCounts(const BatchState& s) { return s.passCounts(); }
 
 }  // namespace engine

@@ -64,7 +64,7 @@ PairBodies pairBodies(const BlockWorkspace& w, int l, int a, int b) {
 
 // Adds lane l's box-box forces to f_other and clears them: only the bodies
 // an impulse touched.
-void addForces(const Model& m, SelfContacts& sc, int l, std::vector<V6>& f_other) {
+void addForces(const Model& m, SelfContacts& sc, int l, ApartVector<V6>& f_other) {
   for (int i = 0; i < m.numBodies(); ++i) {
     if (!sc.touched[i]) continue;
     for (int e = 0; e < 6; ++e) f_other[i].e[e][l] += static_cast<Real>(sc.force[i][e]);
@@ -318,7 +318,7 @@ GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, b
                                              : finishGroundContacts<false>(m, w, commit);
 }
 
-void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<V6>& f_other) {
+void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], ApartVector<V6>& f_other) {
   for (int l = 0; l < kLaneWidth; ++l) {
     w.contacts[l] = 0;
     w.self_contacts[l].count = 0;
@@ -344,7 +344,7 @@ void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std
     if (w.contacts[l] != 0) addForces(m, w.self_contacts[l], l, f_other);
 }
 
-Mask blockCorrectSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<V6>& f_other) {
+Mask blockCorrectSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], ApartVector<V6>& f_other) {
   Mask corrected(false);
   for (int l = 0; l < kLaneWidth; ++l) {
     SelfContacts& sc = w.self_contacts[l];

@@ -33,11 +33,11 @@ GroundCorrections blockFinishGroundContacts(const Model& m, BlockWorkspace& w, b
 
 // Box-box contacts of the lanes in `live`, added to f_other; their number per
 // lane into w.contacts.
-void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], std::vector<lanes::V6>& f_other);
+void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], ApartVector<lanes::V6>& f_other);
 
 // After an ABA: tops up short box-box impulses (into f_other). Returns the
 // lanes that needed it.
 lanes::Mask blockCorrectSelfContacts(const Model& m, BlockWorkspace& w, const bool live[],
-                                     std::vector<lanes::V6>& f_other);
+                                     ApartVector<lanes::V6>& f_other);
 
 }  // namespace engine

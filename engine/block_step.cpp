@@ -13,11 +13,6 @@ using namespace lanes;
 
 namespace {
 
-#ifdef UBOT_FLOAT_LANES
-std::vector<BlockWorkspace>& workspaces(BatchState& s) { return s.scratch_float; }
-#else
-std::vector<BlockWorkspace>& workspaces(BatchState& s) { return s.scratch; }
-#endif
 
 // Float carries the momentum about each lane's root origin, not W's: about
 // W's origin its orbital part m p x v, rounded by eps m |p| |v|, would land on
@@ -58,7 +53,7 @@ void rotateQuat(const V3& r, Lanes q[4]) {
   q[3] = z * inv;
 }
 
-#ifdef UBOT_FLOAT_LANES
+#if UBOT_BLOCK_KIND >= 3  // float lanes
 Lanes narrow(const Wide& x) { return stdx::static_simd_cast<Lanes::Base>(x); }
 Wide widen(const Lanes& x) { return stdx::static_simd_cast<Wide>(x.base()); }
 #else
@@ -69,35 +64,42 @@ Wide widen(const Lanes& x) { return x; }
 // Moves a block of the batch into lanes (BatchState::read, Soa::load) and
 // back. The padding lanes of the last block repeat its first lane; they are
 // stepped and thrown away.
-void gather(const Model& m, const BatchState& s, int first, int count, BlockWorkspace& w, LaneOrigin& origin) {
+void gather(const Model& m, const BatchState& s, int block, BlockWorkspace& w, LaneOrigin& origin) {
+  const int first = s.block(block).first, count = s.block(block).count;
   s.read(first, count, w);
+  using Rows = Soa::RowsOf<const double>;
+  const auto load = [&]<class T = Lanes>(const Rows& a, int row) { return Soa::load<T>(a.row(row), count); };
   w.ground_offset = m.options.ground_offset;
+  const Rows root_p = s.root_p.block(block);
   if constexpr (kRelativePositions) {
     for (int k = 0; k < 3; ++k) {
-      origin.e[k] = s.root_p.load<Wide>(k, first, count);
+      origin.e[k] = load.operator()<Wide>(root_p, k);
       w.root_p.e[k] = 0.0;
     }
     const Vec3& n = m.options.ground_normal;
     w.ground_offset = narrow(m.options.ground_offset - (n.x() * origin.e[0] + n.y() * origin.e[1] + n.z() * origin.e[2]));
   }
   // A position from W (float: less the lane's origin, in double).
-  const auto position = [&](const Soa& a, int row, int k) {
+  const auto position = [&](const Rows& a, int row, int k) {
     if constexpr (kRelativePositions)
-      return narrow(a.load<Wide>(row, first, count) - origin.e[k]);
+      return narrow(load.operator()<Wide>(a, row) - origin.e[k]);
     else
-      return a.load<Lanes>(row, first, count);
+      return load(a, row);
   };
-  for (int k = 0; k < 6; ++k) w.momentum.e[k] = s.momentum.load<Lanes>(k, first, count);
-  w.momentum_valid = s.momentum_valid.load<Lanes>(0, first, count) > 0.0;
-  for (int k = 0; k < 3; ++k) w.cog_offset.e[k] = s.cog_offset.load<Lanes>(k, first, count);
+  const Rows momentum = s.momentum.block(block), cog_offset = s.cog_offset.block(block);
+  for (int k = 0; k < 6; ++k) w.momentum.e[k] = load(momentum, k);
+  w.momentum_valid = load(s.momentum_valid.block(block), 0) > 0.0;
+  for (int k = 0; k < 3; ++k) w.cog_offset.e[k] = load(cog_offset, k);
+  const Rows target = s.target.block(block), torque = s.torque.block(block);
   for (int j = 0; j < m.numJoints(); ++j) {
-    w.target[j] = s.target.load<Lanes>(j, first, count);
-    w.torque_input[j] = s.torque.load<Lanes>(j, first, count);
+    w.target[j] = load(target, j);
+    w.torque_input[j] = load(torque, j);
   }
+  const Rows anchor = s.anchor.block(block), mode = s.ground_mode.block(block), force = s.ground_force.block(block);
   for (int r = 0; r < m.numGroundPoints(); ++r) {
-    for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = position(s.anchor, 3 * r + k, k);
-    w.ground_mode[r] = s.ground_mode.load<Lanes>(r, first, count);
-    w.ground_force[r] = s.ground_force.load<Lanes>(r, first, count);
+    for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = position(anchor, 3 * r + k, k);
+    w.ground_mode[r] = load(mode, r);
+    w.ground_force[r] = load(force, r);
   }
 }
 
@@ -106,8 +108,8 @@ void gather(const Model& m, const BatchState& s, int first, int count, BlockWork
 // registers, not element by element); the last, short block lane by lane.
 enum class Stored { AllLanes, KeptLanes, LaneByLane };
 template <class X>
-void storeRow(Soa& a, int row, int first, const typename X::mask_type& keep, Stored how, const X& x) {
-  double* p = a.row(row) + first;
+void storeRow(const Soa::RowsOf<double>& a, int row, const typename X::mask_type& keep, Stored how, const X& x) {
+  double* p = a.row(row);
   if (how == Stored::AllLanes) {
     x.copy_to(p, stdx::element_aligned);
     return;
@@ -120,39 +122,44 @@ void storeRow(Soa& a, int row, int first, const typename X::mask_type& keep, Sto
     if (keep[l]) p[l] = x[l];
 }
 
-void scatter(const Model& m, const BlockWorkspace& w, int first, int count, const bool keep[], const LaneOrigin& origin,
+void scatter(const Model& m, const BlockWorkspace& w, int block, const bool keep[], const LaneOrigin& origin,
              BatchState& s) {
   Mask keep_mask(false);
   Wide::mask_type keep_wide(false);
   for (int l = 0; l < kLaneWidth; ++l) keep_mask[l] = keep_wide[l] = keep[l];
-  const Stored how = count != kLaneWidth         ? Stored::LaneByLane
-                     : stdx::all_of(keep_mask) ? Stored::AllLanes
-                                               : Stored::KeptLanes;
-  const auto store = [&](Soa& a, int row, const Lanes& x) { storeRow(a, row, first, keep_mask, how, x); };
+  const Stored how = s.block(block).count != kLaneWidth ? Stored::LaneByLane
+                     : stdx::all_of(keep_mask)          ? Stored::AllLanes
+                                                        : Stored::KeptLanes;
+  using Rows = Soa::RowsOf<double>;
+  const auto store = [&](const Rows& a, int row, const Lanes& x) { storeRow(a, row, keep_mask, how, x); };
   // A position, back in W (float: plus the lane's origin, in double).
-  const auto storePosition = [&](Soa& a, int row, const Lanes& x, int k) {
+  const auto storePosition = [&](const Rows& a, int row, const Lanes& x, int k) {
     if constexpr (kRelativePositions)
-      storeRow(a, row, first, keep_wide, how, Wide(origin.e[k] + widen(x)));
+      storeRow(a, row, keep_wide, how, Wide(origin.e[k] + widen(x)));
     else
       store(a, row, x);
   };
+  const Rows root_p = s.root_p.block(block), root_w = s.root_w.block(block), root_v = s.root_v.block(block);
   for (int k = 0; k < 3; ++k) {
-    storePosition(s.root_p, k, w.root_p.e[k], k);
-    store(s.root_w, k, w.root_twist.e[k]);
-    store(s.root_v, k, w.root_twist.e[3 + k]);
+    storePosition(root_p, k, w.root_p.e[k], k);
+    store(root_w, k, w.root_twist.e[k]);
+    store(root_v, k, w.root_twist.e[3 + k]);
   }
-  for (int k = 0; k < 4; ++k) store(s.root_quat, k, w.root_quat[k]);
-  for (int k = 0; k < 6; ++k) store(s.momentum, k, w.momentum.e[k]);
-  store(s.momentum_valid, 0, maskToLanes(w.momentum_valid));
-  for (int k = 0; k < 3; ++k) store(s.cog_offset, k, w.cog_offset.e[k]);
+  const Rows root_quat = s.root_quat.block(block), momentum = s.momentum.block(block);
+  for (int k = 0; k < 4; ++k) store(root_quat, k, w.root_quat[k]);
+  for (int k = 0; k < 6; ++k) store(momentum, k, w.momentum.e[k]);
+  store(s.momentum_valid.block(block), 0, maskToLanes(w.momentum_valid));
+  const Rows cog_offset = s.cog_offset.block(block), q = s.q.block(block), qd = s.qd.block(block);
+  for (int k = 0; k < 3; ++k) store(cog_offset, k, w.cog_offset.e[k]);
   for (int j = 0; j < m.numJoints(); ++j) {
-    store(s.q, j, w.q[j]);
-    store(s.qd, j, w.qd[j]);
+    store(q, j, w.q[j]);
+    store(qd, j, w.qd[j]);
   }
+  const Rows anchor = s.anchor.block(block), mode = s.ground_mode.block(block), force = s.ground_force.block(block);
   for (int r = 0; r < m.numGroundPoints(); ++r) {
-    for (int k = 0; k < 3; ++k) storePosition(s.anchor, 3 * r + k, w.anchor[r].e[k], k);
-    store(s.ground_mode, r, w.ground_mode[r]);
-    store(s.ground_force, r, w.ground_force[r]);
+    for (int k = 0; k < 3; ++k) storePosition(anchor, 3 * r + k, w.anchor[r].e[k], k);
+    store(mode, r, w.ground_mode[r]);
+    store(force, r, w.ground_force[r]);
   }
 }
 
@@ -167,7 +174,7 @@ Mask healthy(const Model& m, const BlockWorkspace& w) {
   return ok;
 }
 
-void sumForces(const Model& m, BlockWorkspace& w, const std::vector<V6>& f_other) {
+void sumForces(const Model& m, BlockWorkspace& w, const ApartVector<V6>& f_other) {
   for (int i = 0; i < m.numBodies(); ++i)
     w.f_ext[i] = m.options.ground ? f_other[i] + w.f_ground[i] : f_other[i];
 }
@@ -176,15 +183,16 @@ void sumForces(const Model& m, BlockWorkspace& w, const std::vector<V6>& f_other
 
 // One step of the block's lanes, all in lockstep (docs/engine.md, "The step").
 void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, long step_index) {
-  BlockWorkspace& w = workspaces(s)[block];
-  const int first = block * kLaneWidth, count = std::min(kLaneWidth, s.lanes - first);
+  const BatchState::Block& b = s.block(block);
+  BlockWorkspace& w = s.workspaces<Lanes>()[b.index];
+  const int first = b.first, count = b.count;
   bool live[kLaneWidth];
   for (int l = 0; l < kLaneWidth; ++l) live[l] = l < count && !s.failed[first + l];
   LaneOrigin origin;
-  gather(m, s, first, count, w, origin);
+  gather(m, s, block, w, origin);
   const double h = m.options.dt;
   const bool floating = !m.options.fixed_base;
-  std::vector<V6>& f_other = w.f_other;
+  ApartVector<V6>& f_other = w.f_other;
 
   if (floating && !stdx::all_of(w.momentum_valid)) {  // a lane's first step: momentum from the state
     computePositions(m, w);
@@ -299,9 +307,9 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
       s.failed_step[first + l] = step_index;
       continue;
     }
-    s.contact_points[first + l] += ground_points[l] + w.contacts[l];
+    w.contact_points[l] += ground_points[l] + w.contacts[l];
   }
-  scatter(m, w, first, count, keep, origin, s);
+  scatter(m, w, block, keep, origin, s);
 }
 
 }  // namespace engine

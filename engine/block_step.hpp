@@ -1,23 +1,25 @@
 #pragma once
-// One step of one block of a batch, in each precision: block_step.cpp is
-// compiled once with double lanes (block_f64) and once with float lanes
-// (block_f32, UBOT_FLOAT_LANES); step.cpp runs the one the batch's
-// precision asks for.
+// One step of one block of a batch, in each lane type: block_step.cpp is
+// compiled once per BlockKind (UBOT_BLOCK_KIND, lanes.hpp), each into a
+// namespace of its own; step.cpp runs the one the block's kind asks for.
 #include "batch_state.hpp"
 
 namespace engine {
 
-namespace block_f64 {
-void stepBlock(const Model& m, BatchState& s, int block, long step_index);
-}
-namespace block_f32 {
-void stepBlock(const Model& m, BatchState& s, int block, long step_index);
-}
+#define UBOT_DECLARE_STEP_BLOCK(ns) \
+  namespace ns {                    \
+  void stepBlock(const Model& m, BatchState& s, int block, long step_index); \
+  }
+UBOT_DECLARE_STEP_BLOCK(block_f64)
+UBOT_DECLARE_STEP_BLOCK(block_f64h)
+UBOT_DECLARE_STEP_BLOCK(block_f64q)
+UBOT_DECLARE_STEP_BLOCK(block_f32)
+UBOT_DECLARE_STEP_BLOCK(block_f32h)
+UBOT_DECLARE_STEP_BLOCK(block_f32q)
+#undef UBOT_DECLARE_STEP_BLOCK
 
-#ifdef UBOT_FLOAT_LANES
-#define UBOT_BLOCK_STEP_NS block_f32
-#else
-#define UBOT_BLOCK_STEP_NS block_f64
-#endif
+#define UBOT_BLOCK_STEP_CAT2(a, b) a##b
+#define UBOT_BLOCK_STEP_CAT(a, b) UBOT_BLOCK_STEP_CAT2(a, b)
+#define UBOT_BLOCK_STEP_NS UBOT_BLOCK_STEP_CAT(block_, UBOT_LANES_NS)
 
 }  // namespace engine

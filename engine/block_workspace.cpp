@@ -16,7 +16,8 @@ BlockWorkspaceT<L>::BlockWorkspaceT(const Model& m)
   if (m.options.sliding_friction_implicit) ground_slide.assign(m.numGroundPoints(), algebra::zero3<L>());
 }
 
-template struct BlockWorkspaceT<lanes::LanesD>;
-template struct BlockWorkspaceT<lanes::LanesF>;
+#define UBOT_BLOCK_WORKSPACE(L) template struct BlockWorkspaceT<L>;
+UBOT_FOR_EACH_LANES(UBOT_BLOCK_WORKSPACE)
+#undef UBOT_BLOCK_WORKSPACE
 
 }  // namespace engine

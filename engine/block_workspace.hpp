@@ -25,11 +25,11 @@ struct SelfContacts {
     double impulse = 0;                       // normal impulse so far
     Vec3 friction = Vec3::Zero();             // friction impulse (on b)
   };
-  std::vector<Point> points;  // capacity: 8 per collision pair
+  ApartVector<Point> points;  // capacity: 8 per collision pair
   int count = 0;
-  std::vector<Vec6> force;    // per body, in L; zero where touched is 0
-  std::vector<unsigned char> touched;  // per body: force got an impulse since it was last handed on
-  std::vector<Vec6> v, a;     // per body, in L: the lane's velocities and accelerations, for the top-up
+  ApartVector<Vec6> force;    // per body, in L; zero where touched is 0
+  ApartVector<unsigned char> touched;  // per body: force got an impulse since it was last handed on
+  ApartVector<Vec6> v, a;     // per body, in L: the lane's velocities and accelerations, for the top-up
 };
 
 // Running counts of a block's steps and of its articulated-body passes, with
@@ -39,8 +39,10 @@ struct PassCounts {
   long steps = 0, passes = 0, slips = 0, limits = 0, pushes = 0, normals = 0, landings = 0, lanes_needing = 0;
 };
 
+// Aligned, and each of its arrays apart (apart.hpp): the blocks of a batch
+// are stepped on different threads, each writing its workspace throughout.
 template <class L>
-struct BlockWorkspaceT : TreeData<L> {
+struct alignas(kApartBytes) BlockWorkspaceT : TreeData<L> {
   using Mask = typename L::mask_type;
   using V3 = algebra::V3<L>;
   using V6 = algebra::V6<L>;
@@ -49,10 +51,10 @@ struct BlockWorkspaceT : TreeData<L> {
 
   // Per body: the ground's share of the external force and the rest
   // (gravity and box-box contacts): f_ext = f_other + f_ground.
-  std::vector<V6> f_ground, f_other;
+  ApartVector<V6> f_ground, f_other;
   // Per joint: servo target and given torque (inputs), and the limit
   // switched on by a later pass (+1 upper, -1 lower, 0).
-  std::vector<L> target, torque_input, limit_force;
+  ApartVector<L> target, torque_input, limit_force;
   // Per box vertex: the persistent contact state (the anchor, in W or, in
   // float, from the lane's root origin; mode 0 free / 1 sliding / 2
   // sticking; the last normal force) and this step's contact.
@@ -73,28 +75,29 @@ struct BlockWorkspaceT : TreeData<L> {
     Mask lifts;
     L depth, vn;  // depth and normal speed at the step's start (depth < 0 where not computed)
   };
-  std::vector<V3> anchor;
+  ApartVector<V3> anchor;
   // The ground plane's offset along its normal, in the frame the block's
   // positions (root position, anchors) are given in: W in double, W moved to
   // each lane's root origin in float (block_step.cpp).
   L ground_offset;
-  std::vector<L> ground_mode, ground_force;
-  std::vector<GroundPoint> ground_points;
+  ApartVector<L> ground_mode, ground_force;
+  ApartVector<GroundPoint> ground_points;
   // Per ground point, only under Options::sliding_friction_implicit (else
   // empty, so the default law's points stay small): the friction per newton
   // of normal force of a sliding vertex (0 elsewhere).
-  std::vector<V3> ground_slide;
+  ApartVector<V3> ground_slide;
   // Per body: 1 when one of its vertices was found beyond the friction cone
   // by the last blockFinishGroundContacts without commit, in any lane.
-  std::vector<unsigned char> slipped;
-  std::vector<V3> box_centre;  // per box, in L
+  ApartVector<unsigned char> slipped;
+  ApartVector<V3> box_centre;  // per box, in L
   // The momentum the integrator conserves, about W's origin.
   V6 momentum;
   Mask momentum_valid;
   V3 cog_offset;  // the COM in L at the block's positions (BatchState::cog_offset)
   // Per lane: its box-box contacts, and how many points they had.
-  std::vector<SelfContacts> self_contacts;
+  ApartVector<SelfContacts> self_contacts;
   int contacts[kWidth] = {};
+  double contact_points[kWidth] = {};  // per lane: ground + box-box contact points so far
   PassCounts pass_counts;
 };
 

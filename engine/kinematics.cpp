@@ -106,7 +106,7 @@ void computeVelocities(const Model& m, TreeData<T>& t) {
 }
 
 template <class T>
-void gravityForces(const Model& m, const TreeData<T>& t, std::vector<V6<T>>& f) {
+void gravityForces(const Model& m, const TreeData<T>& t, ApartVector<V6<T>>& f) {
   for (int i = 0; i < m.numBodies(); ++i) {
     const V3<T> com = mul(t.R[i], m.inertia[i].com) + t.p[i];
     f[i] = pointForce(com, broadcast<T>(m.inertia[i].mass * m.options.gravity));
@@ -180,8 +180,8 @@ void setState(TreeState<double>& x, const RobotState& s) {
   x.root_quat[1] = s.quat.x();
   x.root_quat[2] = s.quat.y();
   x.root_quat[3] = s.quat.z();
-  x.q = s.q;
-  x.qd = s.qd;
+  x.q.assign(s.q.begin(), s.q.end());
+  x.qd.assign(s.qd.begin(), s.qd.end());
 }
 
 RobotState robotState(const TreeState<double>& x) {
@@ -190,8 +190,8 @@ RobotState robotState(const TreeState<double>& x) {
   s.quat = Quat(x.root_quat[0], x.root_quat[1], x.root_quat[2], x.root_quat[3]);
   s.w = toEigen(ang(x.root_twist));
   s.v = toEigen(lin(x.root_twist));
-  s.q = x.q;
-  s.qd = x.qd;
+  s.q.assign(x.q.begin(), x.q.end());
+  s.qd.assign(x.qd.begin(), x.qd.end());
   return s;
 }
 
@@ -199,7 +199,7 @@ RobotState robotState(const TreeState<double>& x) {
   template struct TreeData<T>;                                                                    \
   template void computePositions(const Model&, TreeData<T>&);                                     \
   template void computeVelocities(const Model&, TreeData<T>&);                                    \
-  template void gravityForces(const Model&, const TreeData<T>&, std::vector<V6<T>>&);    \
+  template void gravityForces(const Model&, const TreeData<T>&, ApartVector<V6<T>>&);    \
   template V6<T> spatialMomentumW(const Model&, const TreeData<T>&);                     \
   template V6<T> spatialMomentumL(const Model&, const TreeData<T>&);                     \
   template V6<T> externalForceL(const Model&, const TreeData<T>&);                       \
@@ -209,8 +209,7 @@ RobotState robotState(const TreeState<double>& x) {
   template V3<T> centerOfMassL(const Model&, const TreeData<T>&);                        \
   template void conserveMomentum(const Model&, TreeData<T>&, const V6<T>&);
 UBOT_TREE_KINEMATICS(double)
-UBOT_TREE_KINEMATICS(lanes::LanesD)
-UBOT_TREE_KINEMATICS(lanes::LanesF)
+UBOT_FOR_EACH_LANES(UBOT_TREE_KINEMATICS)
 #undef UBOT_TREE_KINEMATICS
 
 }  // namespace engine

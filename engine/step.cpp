@@ -10,10 +10,14 @@ namespace engine {
 namespace {
 
 void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
-  if (s.precision == Precision::Float)
-    block_f32::stepBlock(m, s, block, step_index);
-  else
-    block_f64::stepBlock(m, s, block, step_index);
+  switch (s.block(block).kind) {
+    case BlockKind::Double: return block_f64::stepBlock(m, s, block, step_index);
+    case BlockKind::DoubleHalf: return block_f64h::stepBlock(m, s, block, step_index);
+    case BlockKind::DoubleQuarter: return block_f64q::stepBlock(m, s, block, step_index);
+    case BlockKind::Float: return block_f32::stepBlock(m, s, block, step_index);
+    case BlockKind::FloatHalf: return block_f32h::stepBlock(m, s, block, step_index);
+    case BlockKind::FloatQuarter: return block_f32q::stepBlock(m, s, block, step_index);
+  }
 }
 
 }  // namespace
@@ -36,7 +40,7 @@ void step(const Model& m, BatchState& s) {
 void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& before, const BlockHook& after) {
   const int blocks = s.blocks();
   auto run = [&](int b) {
-    const int width = s.blockWidth(), first = b * width, count = std::min(width, s.lanes - first);
+    const int first = s.block(b).first, count = s.block(b).count;
     double t = s.time;
     for (long k = 0; k < steps; ++k) {
       if (before) before(first, count, k, t);

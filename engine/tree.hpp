@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algebra.hpp"
+#include "apart.hpp"
 #include "model.hpp"
 #include "robot_state.hpp"
 
@@ -21,7 +22,7 @@ struct TreeState {
   algebra::V3<T> root_p;
   T root_quat[4];
   algebra::V6<T> root_twist;
-  std::vector<T> q, qd;
+  ApartVector<T> q, qd;
 };
 
 // Every intermediate of the dense dynamics, sized once from the model.
@@ -34,28 +35,28 @@ struct TreeData : TreeState<T> {
   // velocity product v x (S qd); the articulated-body pass's inertia, bias,
   // U = IA S, D, u, acceleration; its inputs: the external force (gravity
   // and contacts) and the implicit contact term h C + h^2 K.
-  std::vector<algebra::M3<T>> R;
-  std::vector<algebra::V3<T>> p;
-  std::vector<algebra::M6<T>> I, IA, implicit_body;
+  ApartVector<algebra::M3<T>> R;
+  ApartVector<algebra::V3<T>> p;
+  ApartVector<algebra::M6<T>> I, IA, implicit_body;
   // Per body: 0 when implicit_body is known to be zero in every lane (the
   // ground law clears it for bodies far from the ground), so the passes skip it.
-  std::vector<unsigned char> has_implicit;
-  std::vector<algebra::V6<T>> v, c, pA, U, a, f_ext;
+  ApartVector<unsigned char> has_implicit;
+  ApartVector<algebra::V6<T>> v, c, pA, U, a, f_ext;
   // Per body: W = IA^T S (the row S^T IA), only when the implicit terms are
   // not symmetric (Options::sliding_friction_implicit); else empty: W is U.
-  std::vector<algebra::V6<T>> W;
-  std::vector<T> D, u;
+  ApartVector<algebra::V6<T>> W;
+  ApartVector<T> D, u;
   // The pass's terms that do not depend on forces, kept for a pass that
   // changes only forces: v x* I v, Ia c, 1 / D, the root's Cholesky factor
   // (its LU factor when the implicit terms are not symmetric).
-  std::vector<algebra::V6<T>> bias_v, Iac;
-  std::vector<T> invD;
+  ApartVector<algebra::V6<T>> bias_v, Iac;
+  ApartVector<T> invD;
   algebra::M6<T> root_factor;
   // Per joint: motion subspace in L; the pass's inputs, the torque and the
   // implicit limit term h c + h^2 k (added to D); its output, the joint
   // acceleration.
-  std::vector<algebra::V6<T>> S;
-  std::vector<T> tau, implicit, qdd;
+  ApartVector<algebra::V6<T>> S;
+  ApartVector<T> tau, implicit, qdd;
 };
 
 // Body poses (from root_p, root_quat, q), motion subspaces and spatial
@@ -67,7 +68,7 @@ void computeVelocities(const Model& m, TreeData<T>& t);
 
 // Gravity at every body's centre of mass, into f (overwritten).
 template <class T>
-void gravityForces(const Model& m, const TreeData<T>& t, std::vector<algebra::V6<T>>& f);
+void gravityForces(const Model& m, const TreeData<T>& t, ApartVector<algebra::V6<T>>& f);
 
 // Articulated-body algorithm (Featherstone), O(n), world-frame variant: the
 // articulated inertias are summed into the parent with no change of frame.

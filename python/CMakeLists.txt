@@ -20,7 +20,8 @@ target_compile_definitions(ubot_python PRIVATE UBOT_VERSION="${PROJECT_VERSION}"
 # A shared object can only take in position-independent code. Without
 # semantic interposition the compiler inlines as it does for the executables.
 # The peers come along for Oracle(engine="mujoco"|"bullet").
-set_target_properties(ubot_engine ubot_engine_float_blocks ubot_search ubot_robots ubot_bench_core ubot_bench_peers
+set_target_properties(ubot_engine ubot_engine_blocks_1 ubot_engine_blocks_2 ubot_engine_blocks_3
+                      ubot_engine_blocks_4 ubot_engine_blocks_5 ubot_search ubot_robots ubot_bench_core ubot_bench_peers
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach(peer ubot_peer_mujoco ubot_peer_bullet)
   if(TARGET ${peer})

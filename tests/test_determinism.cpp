@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -15,9 +16,10 @@ namespace {
 
 // Robot k of a batch walks with its own travelling wave; returns the final
 // joint angles and root poses of every lane after `steps` steps.
-std::vector<double> run(const ubot::Robot& r, const std::vector<int>& robots, int steps) {
+// The batch's blocks are planned for plan_threads (planBlocks).
+std::vector<double> run(const ubot::Robot& r, const std::vector<int>& robots, int steps, int plan_threads = 1) {
   const Model& m = r.model;
-  BatchState s(m, static_cast<int>(robots.size()));
+  BatchState s(m, static_cast<int>(robots.size()), plan_threads);
   for (int l = 0; l < s.lanes; ++l) s.set(m, l, r.rest);
   for (int k = 0; k < steps; ++k) {
     for (int l = 0; l < s.lanes; ++l) {
@@ -50,7 +52,7 @@ class Determinism : public BothPrecisions {};
 
 void expectTheSameBitsWhateverThreadsBatchOrNeighbours(const ubot::Robot& r, Precision p) {
   const int per_lane = r.model.numJoints() + 7, steps = 1500;
-  std::vector<int> three_blocks(2 * BatchState::blockWidth(p) + 1);  // the last one padded
+  std::vector<int> three_blocks(2 * BatchState::blockWidth(p) + 1);  // the last one a quarter wide
   for (int l = 0; l < static_cast<int>(three_blocks.size()); ++l) three_blocks[l] = l;
   std::vector<double> one_thread, two_threads;
   {
@@ -73,8 +75,38 @@ void expectTheSameBitsWhateverThreadsBatchOrNeighbours(const ubot::Robot& r, Pre
   many[37] = 5;
   const std::vector<double> wide = run(r, many, steps);
   EXPECT_TRUE(sameBits(lane(wide, 37, per_lane), alone)) << "lane 37 of 64 vs alone";
+  // The paper's swarm of 20 cut three ways: W, W and the rest (1 thread),
+  // two groups of W/2 + a short block each (2 threads: 8 + 2, 8 + 2 in
+  // double), and by 3 (at least a whole block each: float keeps one group).
+  std::vector<int> swarm(20);
+  for (int l = 0; l < 20; ++l) swarm[l] = (l * 5) % 13;
+  swarm[19] = 5;
+  const std::vector<double> swarm1 = run(r, swarm, steps, 1);
+  EXPECT_TRUE(sameBits(run(r, swarm, steps, 2), swarm1)) << "20 lanes planned for 2 threads vs 1";
+  EXPECT_TRUE(sameBits(run(r, swarm, steps, 3), swarm1)) << "20 lanes planned for 3 threads vs 1";
+  EXPECT_TRUE(sameBits(lane(swarm1, 19, per_lane), alone)) << "lane 19 of 20 vs alone";
+  swarm.insert(swarm.end(), {1, 2, 3, 4});  // 24: float's 16 and a half block
+  EXPECT_TRUE(sameBits(lane(run(r, swarm, steps, 1), 19, per_lane), alone)) << "lane 19 of 24 vs alone";
   // And the lanes really differ: the test would notice a mix-up.
   EXPECT_FALSE(sameBits(lane(two_threads, 4, per_lane), alone));
+}
+
+// The plans above do differ: each lane type steps some robot there.
+TEST(Determinism, ThePlansAboveUseEveryBlockKind) {
+  const ubot::Robot r = ubot::buildWorm(moduleDescription(), 2);
+  for (const Precision p : {Precision::Double, Precision::Float}) {
+    Model m = r.model;
+    m.options.precision = p;
+    const int w = BatchState::blockWidth(p);
+    std::vector<BlockKind> kinds;
+    for (const auto& [lanes, threads] : {std::pair{2 * w + 1, 1}, {20, 1}, {20, 2}, {24, 1}, {1, 1}}) {
+      const BatchState s(m, lanes, threads);
+      for (int b = 0; b < s.blocks(); ++b) kinds.push_back(s.block(b).kind);
+    }
+    const int base = p == Precision::Float ? 3 : 0;
+    for (int k = base; k < base + 3; ++k)
+      EXPECT_NE(std::find(kinds.begin(), kinds.end(), static_cast<BlockKind>(k)), kinds.end()) << k;
+  }
 }
 
 TEST_P(Determinism, OneOrTwoThreadsAndAnyBatchOrNeighboursGiveTheSameBits) {

@@ -50,7 +50,7 @@ TEST(NoAllocation, StepOfAWalkingWorm) {
     }
     total += allocationsDuring([&] { step(r.model, s); });
   }
-  EXPECT_GT(s.contact_points[0], contacts_before);  // the ground contact path ran
+  EXPECT_GT(s.contactPoints(0), contacts_before);  // the ground contact path ran
   EXPECT_EQ(total, 0);
 }
 
@@ -78,7 +78,7 @@ TEST(NoAllocation, StepWithBoxBoxContacts) {
   for (int l = 0; l < 2; ++l) s.set(m, l, restState(m));
   long total = 0;
   for (int k = 0; k < 200; ++k) total += allocationsDuring([&] { step(m, s); });
-  EXPECT_GT(s.contact_points[0], 0.0);
+  EXPECT_GT(s.contactPoints(0), 0.0);
   EXPECT_EQ(total, 0);
 }
 
@@ -87,13 +87,13 @@ TEST(NoAllocation, StepWithBoxBoxContacts) {
 TEST(NoAllocation, BlocksInParallelOnTwoThreads) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
   const ubot::Robot r = ubot::buildWorm(moduleDescription(), 8);
-  const int lanes = 2 * engine::lanes::kLaneWidth + 1;  // three blocks, the last one padded
+  const int lanes = 2 * engine::lanes::kLaneWidth + 1;  // three blocks, the last one short
   BatchState s(r.model, lanes);
-  ASSERT_GE(s.scratch.size(), 2u);
+  ASSERT_EQ(s.blocks(), 3);
   for (int l = 0; l < lanes; ++l) s.set(r.model, l, r.rest);
-  std::vector<std::vector<double>> targets(s.scratch.size(), std::vector<double>(r.model.numJoints()));
+  std::vector<std::vector<double>> targets(s.blocks(), std::vector<double>(r.model.numJoints()));
   const engine::BlockHook before = [&](int first, int count, long, double t) {
-    std::vector<double>& tg = targets[first / engine::lanes::kLaneWidth];
+    std::vector<double>& tg = targets[s.blockOfLane(first)];
     for (int l = first; l < first + count; ++l) {
       const double genes[] = {-0.3 + 0.05 * l, 1.2, 0.9, 0.5};
       ubot::controllerTargets(ubot::ControllerType::TwoJointWave, r, genes, t, tg.data());
@@ -108,7 +108,7 @@ TEST(NoAllocation, BlocksInParallelOnTwoThreads) {
     total += allocationsDuring([&] { step(r.model, s); });
   }
   total += allocationsDuring([&] { runBlocks(r.model, s, 500, before, after); });
-  for (int l = 0; l < lanes; ++l) EXPECT_GT(s.contact_points[l], 0.0) << l;
+  for (int l = 0; l < lanes; ++l) EXPECT_GT(s.contactPoints(l), 0.0) << l;
   EXPECT_EQ(total, 0);
 }
 

@@ -50,7 +50,7 @@ TEST(SelfContact, CurledWormHeadMeetsTail) {
   batch.read(0, 1, w);  // lane 0, repeated in the padding lanes
   computePositions(m, w);
   computeVelocities(m, w);
-  std::vector<engine::lanes::V6> f(m.numBodies(), engine::lanes::zero6());
+  engine::ApartVector<engine::lanes::V6> f(m.numBodies(), engine::lanes::zero6());
   bool live[kLaneWidth];
   for (bool& b : live) b = true;
   blockSelfContacts(m, w, live, f);

@@ -1,6 +1,8 @@
 #include "episode.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "engine/robot_kinematics.hpp"
 #include "engine/step.hpp"
@@ -22,7 +24,11 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   checkGeneRows(c, r, genes, count);
   const std::size_t G = geneRanges(c, r).size();
 
-  engine::BatchState s(m, count);
+  // On the heap: on this stack, in the page of the busy frames below it, a
+  // batch on 2 threads ran at 1.46x one thread (20 robots), 1.76x here
+  // (docs/performance.md; a prefetcher's doing, we take it, not traced).
+  const auto batch = std::make_unique<engine::BatchState>(m, count, std::max(1, set.threads));
+  engine::BatchState& s = *batch;
   engine::RobotKinematics kin0(m);
   std::vector<engine::Vec3> cog0(count);
   for (int l = 0; l < count; ++l) {
@@ -36,20 +42,22 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   std::vector<EpisodeResult> out(count);
   for (EpisodeResult& e : out) e.cog.reserve(steps / per_sample);
   const int blocks = s.blocks();
-  std::vector<std::vector<double>> targets(blocks, std::vector<double>(m.numJoints()));
+  // Apart, so that blocks on two threads never write the same cache line.
+  std::vector<engine::LaneVector<double>> targets(
+      blocks, engine::LaneVector<double>((m.numJoints() + 15) / 16 * 16));
   std::vector<ControllerTargets> controllers;  // one per block: an expression's parsers hold state
   controllers.reserve(blocks);
   for (int b = 0; b < blocks; ++b) controllers.emplace_back(c, r);
   std::vector<engine::RobotKinematics> kin(blocks, engine::RobotKinematics(m));
-  const int width = s.blockWidth();
   // The controller's targets for lanes [first, first + n) at time t, before
   // step k. A target that is not a number (an expression's sqrt(-1), say)
   // fails its robot there: the servo's clamp would turn it into a limit.
   auto setTargets = [&](int first, int n, double t, long k) {
-    std::vector<double>& tg = targets[first / width];
+    const int b = s.blockOfLane(first);
+    engine::LaneVector<double>& tg = targets[b];
     for (int l = first; l < first + n; ++l) {
       if (s.failed[l]) continue;
-      controllers[first / width](genes.data() + l * G, t, tg.data());
+      controllers[b](genes.data() + l * G, t, tg.data());
       bool finite = true;
       for (int j = 0; j < m.numJoints(); ++j) finite = finite && std::isfinite(tg[j]), s.target(j, l) = tg[j];
       if (!finite) s.failed[l] = 1, s.failed_step[l] = k - 1;
@@ -57,7 +65,7 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   };
   auto sample = [&](int first, int n, long k) {
     if ((k + 1) % per_sample != 0) return;
-    engine::RobotKinematics& ws = kin[first / width];
+    engine::RobotKinematics& ws = kin[s.blockOfLane(first)];
     for (int l = first; l < first + n; ++l) {
       const engine::Vec3 d = ws.compute(s, l).centerOfMass() - cog0[l];
       out[l].cog.push_back({d.x(), d.y()});
@@ -78,7 +86,7 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   for (int l = 0; l < count; ++l) {
     out[l].failed = s.failed[l] != 0;
     out[l].failed_time = s.failed[l] ? (s.failed_step[l] + 1) * m.options.dt : -1.0;
-    out[l].mean_contacts = steps > 0 ? s.contact_points[l] / steps : 0.0;
+    out[l].mean_contacts = steps > 0 ? s.contactPoints(l) / steps : 0.0;
   }
   return out;
 }

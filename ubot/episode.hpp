@@ -13,6 +13,10 @@ namespace ubot {
 struct EpisodeSettings {
   double seconds = 10.0;
   double sample_period = 1.0;
+  // Threads the batch is meant to keep busy on its own: its blocks are cut
+  // so that that many get equal work (engine::planBlocks). The results do
+  // not depend on it.
+  int threads = 1;
 };
 
 struct EpisodeResult {

@@ -57,6 +57,9 @@ Evolution::Evolution(const EvolveOptions& options, search::RunShare share) {
                                                                   : static_cast<std::size_t>(threads_) * pool,
                                       runs);
   pool_ = std::min(pool, concurrent_);
+  const std::size_t batches = (concurrent_ + pool_ - 1) / pool_;
+  batch_threads_ = std::max(1, threads_ / static_cast<int>(batches));
+  experiment_.oracle->setBatchThreads(batch_threads_);
   const FitnessOracle& oracle = *experiment_.oracle;
   const int behaviour = experiment_.behaviour;
   runner_ = std::make_unique<search::ExperimentRunner>(

@@ -34,6 +34,9 @@ class Evolution {
   int threads() const { return threads_; }                 // oneTBB threads used by evolve()
   std::size_t concurrentRuns() const { return concurrent_; }
   std::size_t pooledRuns() const { return pool_; }  // runs per evaluated batch
+  // Threads each batch's blocks are planned for (EpisodeSettings::threads):
+  // the threads over the batches evaluated at once.
+  int batchThreads() const { return batch_threads_; }
   std::size_t totalGenerations() const;                    // of the runs evolved here
   std::size_t generationsDone() const { return runner_->generationsDone(); }
   std::vector<search::RunOutcome> outcomes() const { return runner_->outcomes(); }
@@ -50,6 +53,7 @@ class Evolution {
   int threads_ = 1;
   std::size_t concurrent_ = 1;
   std::size_t pool_ = 1;
+  int batch_threads_ = 1;
   std::unique_ptr<search::ExperimentRunner> runner_;
 };
 

@@ -36,6 +36,8 @@ class FitnessOracle {
   const Robot& robot() const { return robot_; }
   const Controller& controller() const { return controller_; }
   const EpisodeSettings& settings() const { return settings_; }
+  // Threads one evaluate() call's batch is planned for (EpisodeSettings::threads).
+  void setBatchThreads(int threads) { settings_.threads = threads; }
   const std::vector<GeneRange>& geneRanges() const { return ranges_; }
   int geneCount() const { return static_cast<int>(ranges_.size()); }
   int samples() const;  // COG samples per episode

@@ -37,10 +37,9 @@ std::vector<ubot::EpisodeResult> oursWithEvents(const ubot::Robot& r, const ubot
   return ubot::runEpisodes(r, c, genes, count, es, [&](const engine::BatchState& s) {
     if (s.steps == 0) return;
     const long k = std::min<long>((s.steps - 1) / per_sample, samples);
-    const int width = s.blockWidth();
     for (int l = 0; l < count; ++l) {
       unsigned e = 0;
-      if (s.scratch[l / width].contacts[l % width] > 0) e |= kBoxBox;
+      if (s.selfContacts(l) > 0) e |= kBoxBox;
       for (int j = 0; j < m.numJoints(); ++j)
         if (s.q(j, l) >= m.q_max[j] - limit_band || s.q(j, l) <= m.q_min[j] + limit_band) e |= kLimit;
       for (int v = 0; v < s.ground_mode.rows(); ++v)
