@@ -4,6 +4,7 @@
 # each binary's median and best robot-steps/s over the rounds. Interleaving
 # spreads the drift over every binary alike.
 # usage: tools/bench_ab.sh ROUNDS ROBOT BINARY... [-- extra ubot bench options]
+# (e.g. -- --batch 64 --threads 2)
 set -euo pipefail
 if [ $# -lt 3 ]; then
   echo "usage: $0 ROUNDS ROBOT BINARY... [-- ubot bench options]" >&2
@@ -15,9 +16,15 @@ bins=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do bins+=("$1"); shift; done
 [ $# -gt 0 ] && shift
 extra=("$@")
+# Batch 20 on 1 thread unless the extra options say otherwise.
+batch=(--batch 20) threads=(--threads 1)
+for a in "${extra[@]}"; do
+  [ "$a" = "--batch" ] && batch=()
+  [ "$a" = "--threads" ] && threads=()
+done
 for _ in $(seq "$rounds"); do
   for b in "${bins[@]}"; do
-    rate=$("$b" bench --robot "$robot" --controller two-joint-wave --batch 20 --threads 1 --seconds 10 \
+    rate=$("$b" bench --robot "$robot" --controller two-joint-wave "${batch[@]}" "${threads[@]}" --seconds 10 \
       --repetitions 3 "${extra[@]}" | awk '$1 == "ours" && $2 ~ /^[0-9]+$/ {print $2}')
     echo "$b $rate"
   done
