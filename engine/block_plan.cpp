@@ -7,9 +7,10 @@ namespace engine {
 
 namespace {
 
-// The rest of a group past its whole blocks: the narrowest width that holds it.
+// The rest of a group past its whole blocks: the narrowest width that holds
+// it, but 2 lanes at least (lanes.hpp: one lane would round otherwise).
 int restWidth(int rest, int width) {
-  if (rest <= width / 4) return width / 4;
+  if (width / 4 >= 2 && rest <= width / 4) return width / 4;
   if (rest <= width / 2) return width / 2;
   return width;
 }

@@ -17,8 +17,8 @@ struct BlockPlan {
 };
 
 // Lanes in whole blocks of `width` and a rest: up to width/4 lanes in a
-// block of a quarter of the width, up to width/2 in one of half, more in a
-// whole block whose last lanes are padding. With threads > 1 and at least a
+// block of a quarter of the width (if that is 2 lanes or more), up to
+// width/2 in one of half, more in a whole block whose last lanes are padding. With threads > 1 and at least a
 // whole block per thread, the lanes are first cut into that many contiguous
 // groups of near-equal size, each planned so: one short block per group,
 // so that the threads get equal work (20 robots on 2 threads: 8 + 2 each,

@@ -57,26 +57,15 @@ inline L select(const typename L::mask_type& m, const L& a, const L& b) {
   return r;
 }
 
-// The math of the block code, by one name for every lane type. sin and cos
-// of one double lane go through two: a single lane is std::experimental's
-// scalar type, whose sin is libm's, and every lane must round as the
-// vector polynomial of a wider block does (a robot's bits must not depend
-// on the block it falls in).
+// The math of the block code, by one name for every lane type. No block
+// is planned narrower than 2 lanes (block_plan.cpp): a single lane is
+// std::experimental's scalar type, whose sin, cos, min and max are the C
+// library's and round otherwise than the vector code of wider blocks.
 #define UBOT_DOUBLE_LANES_MATH(L)                                                                        \
   inline L select(const L::mask_type& m, const L& a, const L& b) { return select<L>(m, a, b); }        \
   inline L sqrt(const L& x) { return stdx::sqrt(x); }                                                   \
-  inline L sin(const L& x) {                                                                            \
-    if constexpr (L::size() == 1)                                                                       \
-      return L(stdx::sin(stdx::fixed_size_simd<double, 2>(x[0]))[0]);                                   \
-    else                                                                                                \
-      return stdx::sin(x);                                                                              \
-  }                                                                                                     \
-  inline L cos(const L& x) {                                                                            \
-    if constexpr (L::size() == 1)                                                                       \
-      return L(stdx::cos(stdx::fixed_size_simd<double, 2>(x[0]))[0]);                                   \
-    else                                                                                                \
-      return stdx::cos(x);                                                                              \
-  }                                                                                                     \
+  inline L sin(const L& x) { return stdx::sin(x); }                                                     \
+  inline L cos(const L& x) { return stdx::cos(x); }                                                     \
   inline L abs(const L& x) { return stdx::abs(x); }                                                     \
   inline L min(const L& a, const L& b) { return stdx::min(a, b); }                                      \
   inline L max(const L& a, const L& b) { return stdx::max(a, b); }                                      \

@@ -29,7 +29,7 @@ TEST(BlockPlan, KnownCuts) {
   EXPECT_EQ(cuts(planBlocks(20, 16, 2)), "0:16/16 16:4/4");
   EXPECT_EQ(cuts(planBlocks(3, 4, 1)), "0:3/4");
   EXPECT_EQ(cuts(planBlocks(2, 4, 1)), "0:2/2");
-  EXPECT_EQ(cuts(planBlocks(1, 4, 1)), "0:1/1");
+  EXPECT_EQ(cuts(planBlocks(1, 4, 1)), "0:1/2");  // never one lane: it would round otherwise
 }
 
 TEST(BlockPlan, EveryLaneOnceInOrderAndInTheBlockThatHoldsIt) {
@@ -43,8 +43,9 @@ TEST(BlockPlan, EveryLaneOnceInOrderAndInTheBlockThatHoldsIt) {
           const engine::PlannedBlock& k = p.blocks[b];
           EXPECT_EQ(k.first, next);
           EXPECT_GE(k.width, k.count);
-          if (k.width > width / 4) EXPECT_GT(k.count, k.width / 2) << "a narrower block would hold it";
-          EXPECT_TRUE(k.width == width || k.width == width / 2 || k.width == width / 4) << k.width;
+          const int narrowest = width / 4 >= 2 ? width / 4 : width / 2;
+          if (k.width > narrowest) EXPECT_GT(k.count, k.width / 2) << "a narrower block would hold it";
+          EXPECT_TRUE(k.width == width || k.width == width / 2 || k.width == narrowest) << k.width;
           for (int l = 0; l < k.count; ++l) EXPECT_EQ(p.block_of_lane[k.first + l], b);
           shorts += k.count < width ? 1 : 0;
           next += k.count;

@@ -103,8 +103,9 @@ TEST(Determinism, ThePlansAboveUseEveryBlockKind) {
       const BatchState s(m, lanes, threads);
       for (int b = 0; b < s.blocks(); ++b) kinds.push_back(s.block(b).kind);
     }
-    const int base = p == Precision::Float ? 3 : 0;
-    for (int k = base; k < base + 3; ++k)
+    // A 4-lane machine has no double quarter: it would be one lane.
+    const int base = p == Precision::Float ? 3 : 0, n_kinds = BatchState::blockWidth(p) >= 8 ? 3 : 2;
+    for (int k = base; k < base + n_kinds; ++k)
       EXPECT_NE(std::find(kinds.begin(), kinds.end(), static_cast<BlockKind>(k)), kinds.end()) << k;
   }
 }
