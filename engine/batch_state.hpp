@@ -80,9 +80,9 @@ class Soa {
 enum class BlockKind : std::uint8_t { Double, DoubleHalf, DoubleQuarter, Float, FloatHalf, FloatQuarter };
 
 // Aligned so that no other object shares its lines: the blocks' threads
-// read its fields at every step, and a batch on the caller's stack beside
-// the caller's busy frames cost one batch on 2 threads a fifth of its speed
-// (1.57x one thread's rate for two blocks, 1.97x apart).
+// read its fields at every step. Keep a batch stepped on several threads
+// off the caller's stack (ubot::runEpisodes): there, aligned or not, two
+// blocks on 2 threads ran at 1.75x one thread, on the heap 1.94x (not traced).
 struct alignas(kApartBytes) BatchState {
   // threads: how many threads the batch is meant to keep busy on its own
   // (planBlocks); the results do not depend on it.

@@ -24,9 +24,8 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   checkGeneRows(c, r, genes, count);
   const std::size_t G = geneRanges(c, r).size();
 
-  // On the heap: on this stack, in the page of the busy frames below it, a
-  // batch on 2 threads ran at 1.46x one thread (20 robots), 1.76x here
-  // (docs/performance.md; a prefetcher's doing, we take it, not traced).
+  // On the heap: on this stack a batch on 2 threads ran at 1.46x one thread
+  // (20 robots), on the heap 1.76x (docs/performance.md; why, not traced).
   const auto batch = std::make_unique<engine::BatchState>(m, count, std::max(1, set.threads));
   engine::BatchState& s = *batch;
   engine::RobotKinematics kin0(m);
