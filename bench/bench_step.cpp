@@ -28,7 +28,7 @@ void stepIn(benchmark::State& st, engine::Precision precision) {
   const std::vector<double> genes = bench::wormGenes(r, batch);
   engine::BatchState s = bench::warmBatch(r, genes, batch, bench::kWarmSeconds, static_cast<int>(st.range(2)));
   const double contacts0 = contactSum(s);
-  const engine::PassCounts p0 = engine::passCounts(s);
+  const engine::PassCounts p0 = s.passCounts();
   for (auto _ : st) {
     bench::setTargets(r, genes, s);
     engine::step(r.model, s);
@@ -37,7 +37,7 @@ void stepIn(benchmark::State& st, engine::Precision precision) {
   st.counters["robot_steps/s"] = benchmark::Counter(robot_steps, benchmark::Counter::kIsRate);
   st.counters["contacts"] = (contactSum(s) - contacts0) / robot_steps;  // per robot-step
   // Per block-step: articulated-body passes, and the corrective ones by reason.
-  const engine::PassCounts p1 = engine::passCounts(s);
+  const engine::PassCounts p1 = s.passCounts();
   const double block_steps = static_cast<double>(p1.steps - p0.steps);
   st.counters["passes"] = (p1.passes - p0.passes) / block_steps;
   st.counters["slips"] = (p1.slips - p0.slips) / block_steps;

@@ -1,6 +1,5 @@
 #include "batch_state.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace engine {
@@ -33,6 +32,24 @@ Soa::Soa(int rows, std::shared_ptr<const BlockPlan> plan) : rows_(rows), plan_(s
   data_.assign(size, 0.0);
 }
 
+namespace {
+
+// f(the workspaces of one lane type: the vector of that kind).
+template <class Scratch, class F>
+decltype(auto) withKind(Scratch& scratch, BlockKind kind, F f) {
+  switch (kind) {
+    case BlockKind::Double: return f(std::get<0>(scratch));
+    case BlockKind::DoubleHalf: return f(std::get<1>(scratch));
+    case BlockKind::DoubleQuarter: return f(std::get<2>(scratch));
+    case BlockKind::Float: return f(std::get<3>(scratch));
+    case BlockKind::FloatHalf: return f(std::get<4>(scratch));
+    case BlockKind::FloatQuarter: break;
+  }
+  return f(std::get<5>(scratch));
+}
+
+}  // namespace
+
 BatchState::BatchState(const Model& m, int n, int threads)
     : lanes(n), plan(makePlan(m, n, threads)), root_p(3, plan), root_quat(4, plan), root_w(3, plan),
       root_v(3, plan), q(m.numJoints(), plan), qd(m.numJoints(), plan), target(m.numJoints(), plan),
@@ -40,65 +57,31 @@ BatchState::BatchState(const Model& m, int n, int threads)
       ground_force(m.numGroundPoints(), plan), momentum(6, plan), momentum_valid(1, plan), cog_offset(3, plan),
       failed(n, 0), failed_step(n, -1), precision(m.options.precision) {
   for (int l = 0; l < n; ++l) root_quat(0, l) = 1.0;
-  block_of_lane_.resize(n);
   int counts[6] = {};
   for (const PlannedBlock& p : plan->blocks) {
     const BlockKind kind = kindOf(precision, p.width);
-    const int index = counts[static_cast<int>(kind)]++;
-    for (int l = p.first; l < p.first + p.count; ++l) block_of_lane_[l] = blocks();
-    blocks_.push_back({p.first, p.count, kind, index});
+    blocks_.push_back({p.first, p.count, kind, counts[static_cast<int>(kind)]++});
   }
-  std::get<0>(scratch_).reserve(counts[0]);
-  std::get<1>(scratch_).reserve(counts[1]);
-  std::get<2>(scratch_).reserve(counts[2]);
-  std::get<3>(scratch_).reserve(counts[3]);
-  std::get<4>(scratch_).reserve(counts[4]);
-  std::get<5>(scratch_).reserve(counts[5]);
-  for (int k = 0; k < counts[0]; ++k) std::get<0>(scratch_).emplace_back(m);
-  for (int k = 0; k < counts[1]; ++k) std::get<1>(scratch_).emplace_back(m);
-  for (int k = 0; k < counts[2]; ++k) std::get<2>(scratch_).emplace_back(m);
-  for (int k = 0; k < counts[3]; ++k) std::get<3>(scratch_).emplace_back(m);
-  for (int k = 0; k < counts[4]; ++k) std::get<4>(scratch_).emplace_back(m);
-  for (int k = 0; k < counts[5]; ++k) std::get<5>(scratch_).emplace_back(m);
+  for (int k = 0; k < 6; ++k)
+    withKind(scratch_, static_cast<BlockKind>(k), [&](auto& v) {
+      v.reserve(counts[k]);
+      for (int b = 0; b < counts[k]; ++b) v.emplace_back(m);
+    });
 }
-
-int BatchState::steppedLanes() const {
-  int n = 0;
-  for (const PlannedBlock& p : plan->blocks) n += p.width;
-  return n;
-}
-
-namespace {
-
-// f(the workspace of block b, in its lane type).
-template <class Scratch, class F>
-decltype(auto) withWorkspace(Scratch& scratch, BlockKind kind, int index, F f) {
-  switch (kind) {
-    case BlockKind::Double: return f(std::get<0>(scratch)[index]);
-    case BlockKind::DoubleHalf: return f(std::get<1>(scratch)[index]);
-    case BlockKind::DoubleQuarter: return f(std::get<2>(scratch)[index]);
-    case BlockKind::Float: return f(std::get<3>(scratch)[index]);
-    case BlockKind::FloatHalf: return f(std::get<4>(scratch)[index]);
-    case BlockKind::FloatQuarter: break;
-  }
-  return f(std::get<5>(scratch)[index]);
-}
-
-}  // namespace
 
 int BatchState::selfContacts(int l) const {
-  const Block& b = blocks_[block_of_lane_[l]];
-  return withWorkspace(scratch_, b.kind, b.index, [&](const auto& w) { return w.contacts[l - b.first]; });
+  const Block& b = blocks_[blockOfLane(l)];
+  return withKind(scratch_, b.kind, [&](const auto& v) { return v[b.index].contacts[l - b.first]; });
 }
 
 double BatchState::contactPoints(int l) const {
-  const Block& b = blocks_[block_of_lane_[l]];
-  return withWorkspace(scratch_, b.kind, b.index, [&](const auto& w) { return w.contact_points[l - b.first]; });
+  const Block& b = blocks_[blockOfLane(l)];
+  return withKind(scratch_, b.kind, [&](const auto& v) { return v[b.index].contact_points[l - b.first]; });
 }
 
 template <class T>
 void BatchState::read(int first, int count, TreeState<T>& x) const {
-  const int b = block_of_lane_[first], k0 = first - blocks_[b].first;  // a block's lanes lie side by side
+  const int b = blockOfLane(first), k0 = first - blocks_[b].first;  // a block's lanes lie side by side
   const auto load = [&](const Soa& a, int row) { return Soa::load<T>(a.block(b).row(row) + k0, count); };
   for (int k = 0; k < 3; ++k) {
     x.root_p.e[k] = load(root_p, k);
@@ -150,8 +133,8 @@ void BatchState::set(const Model& m, int l, const RobotState& s) {
   for (int r = 0; r < 3; ++r) cog_offset(r, l) = 0.0;
   failed[l] = 0;
   failed_step[l] = -1;
-  const Block& b = blocks_[block_of_lane_[l]];
-  withWorkspace(scratch_, b.kind, b.index, [&](auto& w) { w.contact_points[l - b.first] = 0.0; });
+  const Block& b = blocks_[blockOfLane(l)];
+  withKind(scratch_, b.kind, [&](auto& v) { v[b.index].contact_points[l - b.first] = 0.0; });
 }
 
 PassCounts BatchState::passCounts() const {
@@ -166,8 +149,8 @@ PassCounts BatchState::passCounts() const {
     sum.landings += c.landings;
     sum.lanes_needing += c.lanes_needing;
   };
-  std::apply([&](const auto&... kinds) { ((std::for_each(kinds.begin(), kinds.end(), [&](const auto& w) { add(w.pass_counts); })), ...); },
-             scratch_);
+  for (const Block& b : blocks_)
+    withKind(scratch_, b.kind, [&](const auto& v) { add(v[b.index].pass_counts); });
   return sum;
 }
 

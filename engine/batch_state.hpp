@@ -124,11 +124,9 @@ struct alignas(kApartBytes) BatchState {
   };
   int blocks() const { return static_cast<int>(blocks_.size()); }
   const Block& block(int b) const { return blocks_[b]; }
-  int blockOfLane(int lane) const { return block_of_lane_[lane]; }
+  int blockOfLane(int lane) const { return plan->block_of_lane[lane]; }
   // Lanes of a whole block: one register of doubles, or twice as many floats.
   static int blockWidth(Precision p) { return p == Precision::Float ? lanes::kFloatWidth : lanes::kDoubleWidth; }
-  // SIMD lanes the blocks step (padding included).
-  int steppedLanes() const;
   template <class L>
   ApartVector<BlockWorkspaceT<L>>& workspaces() {
     return std::get<ApartVector<BlockWorkspaceT<L>>>(scratch_);
@@ -156,14 +154,10 @@ struct alignas(kApartBytes) BatchState {
 
  private:
   std::vector<Block> blocks_;
-  std::vector<int> block_of_lane_;
   std::tuple<ApartVector<BlockWorkspaceT<lanes::LanesD>>, ApartVector<BlockWorkspaceT<lanes::LanesDHalf>>,
              ApartVector<BlockWorkspaceT<lanes::LanesDQuarter>>, ApartVector<BlockWorkspaceT<lanes::LanesF>>,
              ApartVector<BlockWorkspaceT<lanes::LanesFHalf>>, ApartVector<BlockWorkspaceT<lanes::LanesFQuarter>>>
       scratch_;
 };
-
-// The pass counts of every block of s, summed.
-inline PassCounts passCounts(const BatchState& s) { return s.passCounts(); }
 
 }  // namespace engine

@@ -74,13 +74,13 @@ UBOT_DOUBLE_LANES_MATH(LanesD)
 UBOT_DOUBLE_LANES_MATH(LanesDHalf)
 UBOT_DOUBLE_LANES_MATH(LanesDQuarter)
 #undef UBOT_DOUBLE_LANES_MATH
-inline LanesF select(const LanesF::mask_type& m, const LanesF& a, const LanesF& b) { return select<LanesF>(m, a, b); }
-inline LanesFHalf select(const LanesFHalf::mask_type& m, const LanesFHalf& a, const LanesFHalf& b) {
-  return select<LanesFHalf>(m, a, b);
-}
-inline LanesFQuarter select(const LanesFQuarter::mask_type& m, const LanesFQuarter& a, const LanesFQuarter& b) {
-  return select<LanesFQuarter>(m, a, b);
-}
+// Float lanes' math is FloatLanes' own (float_lanes.hpp); select by name here.
+#define UBOT_FLOAT_LANES_SELECT(L) \
+  inline L select(const L::mask_type& m, const L& a, const L& b) { return select<L>(m, a, b); }
+UBOT_FLOAT_LANES_SELECT(LanesF)
+UBOT_FLOAT_LANES_SELECT(LanesFHalf)
+UBOT_FLOAT_LANES_SELECT(LanesFQuarter)
+#undef UBOT_FLOAT_LANES_SELECT
 
 // The lane type of this build of the block code (BlockKind's order).
 #ifndef UBOT_BLOCK_KIND

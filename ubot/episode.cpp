@@ -42,8 +42,7 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   for (EpisodeResult& e : out) e.cog.reserve(steps / per_sample);
   const int blocks = s.blocks();
   // Apart, so that blocks on two threads never write the same cache line.
-  std::vector<engine::LaneVector<double>> targets(
-      blocks, engine::LaneVector<double>((m.numJoints() + 15) / 16 * 16));
+  std::vector<engine::LaneVector<double>> targets(blocks, engine::LaneVector<double>(m.numJoints()));
   std::vector<ControllerTargets> controllers;  // one per block: an expression's parsers hold state
   controllers.reserve(blocks);
   for (int b = 0; b < blocks; ++b) controllers.emplace_back(c, r);
