@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/batch_state.hpp"
+#include "ubot/episode.hpp"
 #include "ubot/evolution.hpp"
 #include "ubot/precision.hpp"
 
@@ -48,8 +49,9 @@ EvolveBench runEvolveBench(const EvolveBenchCase& c) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const long batch = static_cast<long>(evolution.pooledRuns()) * particles;
     int stepped = 0;
-    for (const engine::PlannedBlock& p : engine::planBlocks(static_cast<int>(batch), static_cast<int>(width),
-                                                            evolution.batchThreads()).blocks)
+    const int plan_threads = ubot::episodePlanThreads({.threads = evolution.batchThreads()}, false);
+    for (const engine::PlannedBlock& p :
+         engine::planBlocks(static_cast<int>(batch), static_cast<int>(width), plan_threads).blocks)
       stepped += p.width;
     const double lanes = static_cast<double>(stepped) / static_cast<double>(batch);
     b.rows.push_back(

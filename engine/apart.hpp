@@ -1,16 +1,18 @@
 #pragma once
-// Storage that no other data shares a cache line with. Two threads writing
-// (or one writing, one reading) within kApartBytes of each other slow each
-// other down (false sharing): the blocks of one batch run on different
-// threads, and their scratch is written at every step.
+// Storage that no other data shares a page with. The blocks of one batch run
+// on different threads and write their scratch at every step; two threads
+// working within one 4-KB page slow each other down even on different cache
+// lines (the prefetchers work within a page). Measured, two blocks of a
+// batch on 2 threads, each against its time alone: 128, 256 and 1,024 bytes
+// apart 1.2-1.45x slower, 4,096 bytes apart 1.03x (docs/performance.md).
 #include <cstddef>
 #include <new>
 #include <vector>
 
 namespace engine {
 
-// A cache line and the one the hardware prefetches beside it.
-inline constexpr std::size_t kApartBytes = 128;
+// A page.
+inline constexpr std::size_t kApartBytes = 4096;
 
 // Allocations on kApartBytes boundaries, in whole multiples of it.
 template <class T>

@@ -62,6 +62,7 @@ BatchState::BatchState(const Model& m, int n, int threads)
     const BlockKind kind = kindOf(precision, p.width);
     blocks_.push_back({p.first, p.count, kind, counts[static_cast<int>(kind)]++});
   }
+  progress.resize(blocks_.size());
   for (int k = 0; k < 6; ++k)
     withKind(scratch_, static_cast<BlockKind>(k), [&](auto& v) {
       v.reserve(counts[k]);

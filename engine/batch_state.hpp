@@ -17,9 +17,9 @@
 
 namespace engine {
 
-// Per-lane values, on kApartBytes boundaries. Indexed by lane, so short
-// blocks' lanes can share a line; they write them once a step (measured:
-// no cost).
+// Per-lane values, on kApartBytes boundaries. Indexed by lane, so blocks
+// share their pages: only for what a step reads and writes only when a lane
+// fails.
 template <class T>
 using LaneVector = ApartVector<T>;
 
@@ -27,8 +27,7 @@ using LaneVector = ApartVector<T>;
 // index innermost (a row of a block is its lanes side by side, on a cache
 // line of its own), and each block's rows kApartBytes from any other
 // block's. So two blocks stepped on two threads never touch each other's
-// lines, nor pages the prefetcher streams through (with blocks interleaved
-// row by row, two blocks on two threads ran at 1.6x one thread, 1.9x apart).
+// lines, nor pages (apart.hpp).
 class Soa {
  public:
   Soa(int rows, std::shared_ptr<const BlockPlan> plan);
@@ -79,10 +78,8 @@ class Soa {
 // each precision (lanes.hpp; UBOT_BLOCK_KIND is this order).
 enum class BlockKind : std::uint8_t { Double, DoubleHalf, DoubleQuarter, Float, FloatHalf, FloatQuarter };
 
-// Aligned so that no other object shares its lines: the blocks' threads
-// read its fields at every step. Keep a batch stepped on several threads
-// off the caller's stack (ubot::runEpisodes): there, aligned or not, two
-// blocks on 2 threads ran at 1.75x one thread, on the heap 1.94x (not traced).
+// Aligned so that no other object shares its pages: the blocks' threads
+// read its fields at every step.
 struct alignas(kApartBytes) BatchState {
   // threads: how many threads the batch is meant to keep busy on its own
   // (planBlocks); the results do not depend on it.
@@ -146,6 +143,14 @@ struct alignas(kApartBytes) BatchState {
   // and by get (T = double).
   template <class T>
   void read(int first, int count, TreeState<T>& x) const;
+  // engine::runBlocks' scratch: each block's steps done in the current call,
+  // its time, and whether a thread is stepping it.
+  struct Progress {
+    long done = 0;
+    double t = 0;
+    bool running = false;
+  };
+  std::vector<Progress> progress;
   // The pass counts of every block, summed.
   PassCounts passCounts() const;
   RobotState get(const Model& m, int lane) const;

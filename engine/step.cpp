@@ -1,7 +1,12 @@
 #include "step.hpp"
 
+#include <algorithm>
+#include <mutex>
+
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "block_step.hpp"
 
@@ -20,6 +25,9 @@ void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
   }
 }
 
+// Bounds of a slice, in steps (runBlocks).
+constexpr long kMinSlice = 32, kMaxSlice = 1000;
+
 }  // namespace
 
 // Blocks of lanes in parallel (oneTBB); blocks share nothing, so the result is
@@ -37,24 +45,68 @@ void step(const Model& m, BatchState& s) {
   ++s.steps;
 }
 
+namespace {
+
+// Steps in a block's next slice: a quarter of what it has left, so that the
+// blocks' last slices, which may find a thread idle, are short.
+long sliceLength(long left) { return std::clamp(left / 4, std::min(left, kMinSlice), kMaxSlice); }
+
+}  // namespace
+
+// Each block's steps are a chain of slices; a thread takes the block that has
+// done the fewest steps among those no thread is stepping (the one it just
+// stepped on a tie, to keep its cache). So a block may move between threads
+// and the threads finish together: 8 + 8 + 4 lanes on 2 threads take
+// (8 + 8 + 4) / 2, not 8 + 4. A block's bits do not depend on its thread.
 void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& before, const BlockHook& after) {
   const int blocks = s.blocks();
-  auto run = [&](int b) {
+  auto run = [&](int b, long n) {
+    BatchState::Progress& p = s.progress[b];
     const int first = s.block(b).first, count = s.block(b).count;
-    double t = s.time;
-    for (long k = 0; k < steps; ++k) {
-      if (before) before(first, count, k, t);
+    for (long k = p.done, end = p.done + n; k < end; ++k) {
+      if (before) before(first, count, k, p.t);
       stepBlock(m, s, b, s.steps + k);
-      t += m.options.dt;
-      if (after) after(first, count, k, t);
+      p.t += m.options.dt;
+      if (after) after(first, count, k, p.t);
     }
+    p.done += n;
   };
-  if (blocks == 1) {
-    run(0);
+  for (BatchState::Progress& p : s.progress) p = {0, s.time, false};
+  const int threads = std::min(tbb::this_task_arena::max_concurrency(),
+                               static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+  const int workers = std::min(blocks, threads);
+  if (workers == 1) {
+    for (int b = 0; b < blocks; ++b) run(b, steps);
   } else {
-    tbb::parallel_for(tbb::blocked_range<int>(0, blocks, 1), [&](const tbb::blocked_range<int>& r) {
-      for (int b = r.begin(); b < r.end(); ++b) run(b);
-    });
+    std::mutex mutex;
+    // Under the lock: the next block for a thread that just stepped `last`
+    // (-1 at first), or -1 when none is waiting.
+    auto take = [&](int last) {
+      if (last >= 0) s.progress[last].running = false;
+      int best = -1;
+      for (int b = 0; b < blocks; ++b) {
+        const BatchState::Progress& p = s.progress[b];
+        if (p.running || p.done == steps) continue;
+        if (best < 0 || p.done < s.progress[best].done || (p.done == s.progress[best].done && b == last)) best = b;
+      }
+      if (best >= 0) s.progress[best].running = true;
+      return best;
+    };
+    tbb::parallel_for(
+        0, workers,
+        [&](int) {
+          int b = -1;
+          for (;;) {
+            long n = 0;
+            {
+              const std::lock_guard<std::mutex> lock(mutex);
+              if ((b = take(b)) < 0) return;
+              n = sliceLength(steps - s.progress[b].done);
+            }
+            run(b, n);
+          }
+        },
+        tbb::simple_partitioner());
   }
   for (long k = 0; k < steps; ++k) s.time += m.options.dt;
   s.steps += steps;

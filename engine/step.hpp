@@ -14,7 +14,8 @@ namespace engine {
 void step(const Model& m, BatchState& s);
 
 // `steps` steps of the whole batch with no synchronisation between blocks:
-// each block runs all its steps as one task (blocks in parallel), calling
+// each block runs its steps in slices, one thread at a time but not always
+// the same one (the threads share the blocks' work evenly), calling
 // before(first, count, k, t) ahead of its step k (0-based; t the batch time
 // then, accumulated as step() does) and after(first, count, k) behind it,
 // for its lanes [first, first + count). Each callback must touch only its

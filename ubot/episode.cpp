@@ -24,9 +24,7 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   checkGeneRows(c, r, genes, count);
   const std::size_t G = geneRanges(c, r).size();
 
-  // On the heap: on this stack a batch on 2 threads ran at 1.46x one thread
-  // (20 robots), on the heap 1.76x (docs/performance.md; why, not traced).
-  const auto batch = std::make_unique<engine::BatchState>(m, count, std::max(1, set.threads));
+  const auto batch = std::make_unique<engine::BatchState>(m, count, episodePlanThreads(set, static_cast<bool>(observe)));
   engine::BatchState& s = *batch;
   engine::RobotKinematics kin0(m);
   std::vector<engine::Vec3> cog0(count);
@@ -41,7 +39,7 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   std::vector<EpisodeResult> out(count);
   for (EpisodeResult& e : out) e.cog.reserve(steps / per_sample);
   const int blocks = s.blocks();
-  // Apart, so that blocks on two threads never write the same cache line.
+  // Apart, so that blocks on two threads never write the same page.
   std::vector<engine::LaneVector<double>> targets(blocks, engine::LaneVector<double>(m.numJoints()));
   std::vector<ControllerTargets> controllers;  // one per block: an expression's parsers hold state
   controllers.reserve(blocks);
@@ -76,7 +74,7 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
       observe(s);
       sample(0, count, k);
     }
-  } else {  // every block runs its whole episode as one task
+  } else {  // every block runs its episode in slices, with no join between blocks
     engine::runBlocks(
         m, s, steps, [&](int first, int n, long k, double t) { setTargets(first, n, t, k); },
         [&](int first, int n, long k, double) { sample(first, n, k); });
