@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "engine/batch_state.hpp"
-#include "ubot/episode.hpp"
 #include "ubot/evolution.hpp"
 #include "ubot/precision.hpp"
 
@@ -49,9 +48,10 @@ EvolveBench runEvolveBench(const EvolveBenchCase& c) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const long batch = static_cast<long>(evolution.pooledRuns()) * particles;
     int stepped = 0;
-    const int plan_threads = ubot::episodePlanThreads({.threads = evolution.batchThreads()}, false);
-    for (const engine::PlannedBlock& p :
-         engine::planBlocks(static_cast<int>(batch), static_cast<int>(width), plan_threads).blocks)
+    // As ubot::runEpisodes plans the oracle's batches (no observer: sliced).
+    for (const engine::PlannedBlock& p : engine::planBlocks(static_cast<int>(batch), static_cast<int>(width),
+                                                            evolution.batchThreads(), engine::Stepping::Sliced)
+                                             .blocks)
       stepped += p.width;
     const double lanes = static_cast<double>(stepped) / static_cast<double>(batch);
     b.rows.push_back(

@@ -6,10 +6,11 @@ namespace engine {
 
 namespace {
 
-std::shared_ptr<const BlockPlan> makePlan(const Model& m, int n, int threads) {
+std::shared_ptr<const BlockPlan> makePlan(const Model& m, int n, int threads, Stepping stepping) {
   if (n < 1) throw std::invalid_argument("batch: needs at least one lane");
   if (threads < 1) throw std::invalid_argument("batch: needs at least one thread");
-  return std::make_shared<const BlockPlan>(planBlocks(n, BatchState::blockWidth(m.options.precision), threads));
+  return std::make_shared<const BlockPlan>(
+      planBlocks(n, BatchState::blockWidth(m.options.precision), threads, stepping));
 }
 
 BlockKind kindOf(Precision p, int width) {
@@ -50,8 +51,8 @@ decltype(auto) withKind(Scratch& scratch, BlockKind kind, F f) {
 
 }  // namespace
 
-BatchState::BatchState(const Model& m, int n, int threads)
-    : lanes(n), plan(makePlan(m, n, threads)), root_p(3, plan), root_quat(4, plan), root_w(3, plan),
+BatchState::BatchState(const Model& m, int n, int threads, Stepping stepping)
+    : lanes(n), plan(makePlan(m, n, threads, stepping)), root_p(3, plan), root_quat(4, plan), root_w(3, plan),
       root_v(3, plan), q(m.numJoints(), plan), qd(m.numJoints(), plan), target(m.numJoints(), plan),
       torque(m.numJoints(), plan), anchor(3 * m.numGroundPoints(), plan), ground_mode(m.numGroundPoints(), plan),
       ground_force(m.numGroundPoints(), plan), momentum(6, plan), momentum_valid(1, plan), cog_offset(3, plan),

@@ -81,9 +81,9 @@ enum class BlockKind : std::uint8_t { Double, DoubleHalf, DoubleQuarter, Float, 
 // Aligned so that no other object shares its pages: the blocks' threads
 // read its fields at every step.
 struct alignas(kApartBytes) BatchState {
-  // threads: how many threads the batch is meant to keep busy on its own
-  // (planBlocks); the results do not depend on it.
-  BatchState(const Model& m, int lanes, int threads = 1);
+  // threads: how many threads the batch is meant to keep busy on its own,
+  // stepped so (planBlocks); the results depend on neither.
+  BatchState(const Model& m, int lanes, int threads = 1, Stepping stepping = Stepping::Lockstep);
 
   int lanes;
   double time = 0;  // s, the same for every lane

@@ -24,7 +24,8 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   checkGeneRows(c, r, genes, count);
   const std::size_t G = geneRanges(c, r).size();
 
-  const auto batch = std::make_unique<engine::BatchState>(m, count, episodePlanThreads(set, static_cast<bool>(observe)));
+  const auto batch = std::make_unique<engine::BatchState>(
+      m, count, std::max(1, set.threads), observe ? engine::Stepping::Lockstep : engine::Stepping::Sliced);
   engine::BatchState& s = *batch;
   engine::RobotKinematics kin0(m);
   std::vector<engine::Vec3> cog0(count);

@@ -1,7 +1,6 @@
 #pragma once
 // Episodes: a batch of robots of one configuration, each with its own genes,
 // run from rest in the zero pose; the COG sampled every sample period.
-#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -14,16 +13,11 @@ namespace ubot {
 struct EpisodeSettings {
   double seconds = 10.0;
   double sample_period = 1.0;
-  // Threads the batch is meant to keep busy on its own (episodePlanThreads).
-  // The results do not depend on it.
+  // Threads the batch is meant to keep busy on its own: its blocks are
+  // planned for that many (engine::planBlocks; stepped in lockstep with an
+  // observer, else in slices). The results do not depend on it.
   int threads = 1;
 };
-
-// The thread count runEpisodes plans its blocks for (engine::planBlocks):
-// s.threads when an observer makes the batch step in lockstep, else 1 —
-// sliced blocks share the threads evenly (engine::runBlocks), and the fewest
-// blocks pay the fewest lanes.
-inline int episodePlanThreads(const EpisodeSettings& s, bool observed) { return observed ? std::max(1, s.threads) : 1; }
 
 struct EpisodeResult {
   std::vector<CogSample> cog;  // COG (x, y) at t = T, 2T, ..., relative to t = 0
