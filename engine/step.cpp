@@ -25,9 +25,6 @@ void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
   }
 }
 
-// Bounds of a slice, in steps (runBlocks).
-constexpr long kMinSlice = 32, kMaxSlice = 1000;
-
 }  // namespace
 
 // Blocks of lanes in parallel (oneTBB); blocks share nothing, so the result is
@@ -48,7 +45,8 @@ void step(const Model& m, BatchState& s) {
 namespace {
 
 // Steps in a block's next slice: a quarter of what it has left, so that the
-// blocks' last slices, which may find a thread idle, are short.
+// blocks' last slices, which may find a thread idle, are short; 32 .. 1,000.
+constexpr long kMinSlice = 32, kMaxSlice = 1000;
 long sliceLength(long left) { return std::clamp(left / 4, std::min(left, kMinSlice), kMaxSlice); }
 
 }  // namespace
@@ -60,15 +58,19 @@ long sliceLength(long left) { return std::clamp(left / 4, std::min(left, kMinSli
 // (8 + 8 + 4) / 2, not 8 + 4. A block's bits do not depend on its thread.
 void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& before, const BlockHook& after) {
   const int blocks = s.blocks();
+  // n steps of block b; its progress written once, at the end (the blocks'
+  // progress shares lines).
   auto run = [&](int b, long n) {
     BatchState::Progress& p = s.progress[b];
     const int first = s.block(b).first, count = s.block(b).count;
+    double t = p.t;
     for (long k = p.done, end = p.done + n; k < end; ++k) {
-      if (before) before(first, count, k, p.t);
+      if (before) before(first, count, k, t);
       stepBlock(m, s, b, s.steps + k);
-      p.t += m.options.dt;
-      if (after) after(first, count, k, p.t);
+      t += m.options.dt;
+      if (after) after(first, count, k, t);
     }
+    p.t = t;
     p.done += n;
   };
   for (BatchState::Progress& p : s.progress) p = {0, s.time, false};
