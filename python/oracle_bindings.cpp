@@ -140,7 +140,10 @@ py::class_<ubot::FitnessOracle> bindOracle(py::module_& m) {
           [](const ubot::FitnessOracle& o, const GeneArray& genes, std::optional<int> threads) {
             const GeneRows rows = geneRows(genes, o);
             const std::vector<ubot::BehaviourRecord> records =
-                withoutGil(threads, [&] { return o.evaluate(rows.values, rows.count); });
+                withoutGil(threads, [&] {
+                  // The call has its arena's threads to itself: plan the batch for them.
+                  return o.evaluate(rows.values, rows.count, tbb::this_task_arena::max_concurrency());
+                });
             return toArrays(records, o.samples());
           },
           py::arg("genes"), py::arg("threads") = py::none(), kEvaluateDoc)

@@ -16,10 +16,12 @@ int FitnessOracle::samples() const {
   return static_cast<int>(std::floor(settings_.seconds / settings_.sample_period + 1e-9));
 }
 
-std::vector<BehaviourRecord> FitnessOracle::evaluate(std::span<const double> genes, int count) const {
+std::vector<BehaviourRecord> FitnessOracle::evaluate(std::span<const double> genes, int count, int plan_threads) const {
   const std::vector<double> rows(genes.begin(), genes.end());
-  std::vector<EpisodeResult> runs = engine_ ? engine_->run(robot_, controller_, rows, count, settings_)
-                                            : runEpisodes(robot_, controller_, rows, count, settings_);
+  EpisodeSettings settings = settings_;
+  if (plan_threads > 0) settings.threads = plan_threads;
+  std::vector<EpisodeResult> runs = engine_ ? engine_->run(robot_, controller_, rows, count, settings)
+                                            : runEpisodes(robot_, controller_, rows, count, settings);
   std::vector<BehaviourRecord> out(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
     BehaviourRecord& r = out[i];

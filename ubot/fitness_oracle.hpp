@@ -47,8 +47,10 @@ class FitnessOracle {
   // range (InputError naming the gene otherwise). Every robot's record is
   // bit-identical whatever count, its row and the other rows are, and
   // whatever the thread count. Safe to call from many threads at once: a call
-  // shares nothing mutable with another.
-  std::vector<BehaviourRecord> evaluate(std::span<const double> genes, int count) const;
+  // shares nothing mutable with another. plan_threads: the threads this call
+  // has to itself, to plan the batch for (EpisodeSettings::threads); 0 for
+  // setBatchThreads' count.
+  std::vector<BehaviourRecord> evaluate(std::span<const double> genes, int count, int plan_threads = 0) const;
 
  private:
   Robot robot_;
