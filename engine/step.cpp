@@ -110,7 +110,7 @@ void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& befor
         },
         tbb::simple_partitioner());
   }
-  for (long k = 0; k < steps; ++k) s.time += m.options.dt;
+  s.time = s.progress[0].t;  // every block's time is the same sum of dt
   s.steps += steps;
 }
 
