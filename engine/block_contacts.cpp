@@ -57,6 +57,16 @@ void clearPoint(BlockWorkspace::GroundPoint& gp) {
   gp.ft = zero3();
 }
 
+// A vertex the law found free in every lane: no force, and its anchor kept.
+void clearContact(BlockWorkspace::GroundPoint& gp, const V3& anchor) {
+  gp.touching = Mask(false);
+  gp.sticking = Mask(false);
+  gp.slipping = Mask(false);
+  gp.anchor = anchor;
+  gp.fn = 0.0;
+  gp.ft = zero3();
+}
+
 PairBodies pairBodies(const BlockWorkspace& w, int l, int a, int b) {
   return {{a, b}, {lane(w.R[a], l), lane(w.R[b], l)}, {lane(w.p[a], l), lane(w.p[b], l)},
           {lane(w.v[a], l), lane(w.v[b], l)}};
@@ -132,13 +142,22 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
       const Lanes depth = w.ground_offset - dot(n, xw);
       const V3 vel = pointVelocity(w.v[i], x);
       const Lanes vn = dot(n, vel);
-      const V3 vt = tangential(n, vel);
       const V3 on_plane = xw + depth * nb;
       // Normal: spring-damper on the depth predicted for the end of the step,
       // pushing only (speculative: a fast vertex is caught before it goes in).
       const Lanes predicted = depth - h * vn;
       const Lanes fn = cp.stiffness * predicted - cp.damping * vn;
       const Mask touching = (predicted > 0.0 && fn > 0.0) || gp.must_touch;
+      gp.x = x;
+      gp.depth = depth;
+      gp.vn = vn;
+      gp.on_plane = on_plane;
+      if (stdx::none_of(touching)) {  // near but free in every lane: what the law below gives then
+        clearContact(gp, w.anchor[slot]);
+        if constexpr (kImplicit) w.ground_slide[slot] = zero3();
+        continue;
+      }
+      const V3 vt = tangential(n, vel);
       const Lanes& was = w.ground_mode[slot];
       // A landing vertex slides (no normal force known yet); a sliding one
       // sticks when it has (nearly) stopped or its slip reversed against the
@@ -178,16 +197,11 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
                            select(touching, kImplicit ? onlyWhere(touching, fn) * slide : ft_slide, zero3()));
       gp.touching = touching;
       gp.sticking = sticking;
-      gp.x = x;
-      gp.depth = depth;
-      gp.vn = vn;
-      gp.on_plane = on_plane;
       gp.anchor = anchor;
       gp.fn = onlyWhere(touching, fn);
       gp.ft = ft;
       if constexpr (kImplicit) w.ground_slide[slot] = slide;
       gp.slipping = touching && !sticking && speed >= cp.stick_speed;
-      if (stdx::none_of(touching)) continue;
       count += maskToLanes(touching);
       const V6 f = pointForce(x, gp.fn * nb + ft);
       for (int e = 0; e < 6; ++e) w.f_ground[i].e[e] += onlyWhere(touching, f.e[e]);
