@@ -23,6 +23,7 @@ Mask blockMissedLimits(const Model& m, BlockWorkspace& w) {
     const Mask up = off && next > m.q_max[j], down = off && next < m.q_min[j];
     stdx::where(up, w.limit_force[j]) = 1.0;
     stdx::where(down, w.limit_force[j]) = -1.0;
+    w.limit_switched[j] = stdx::any_of(up || down);
     missed = missed || up || down;
   }
   return missed;

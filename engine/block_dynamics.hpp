@@ -11,7 +11,7 @@ void blockJointTorques(const Model& m, BlockWorkspace& w);
 
 // Limits that were off but that the new velocity would carry the joint
 // through by the next position update: switched on (limit_force) for the
-// next pass. Returns the lanes that had one.
+// next pass (limit_switched: the joints). Returns the lanes that had one.
 lanes::Mask blockMissedLimits(const Model& m, BlockWorkspace& w);
 
 }  // namespace engine

@@ -270,12 +270,13 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
     }
     if (stdx::any_of(limits)) blockJointTorques(m, w);
     sumForces(m, w, f_other);
-    // A slip, a landing or a limit changes the implicit terms, so the
-    // inertias too; a box-box top-up or a sliding vertex's new normal force changes forces alone.
+    // A slip, a landing or a limit changes the implicit terms of the bodies
+    // whose ground law was redone (slipped) or of the switched joints, so
+    // their inertias and their ancestors'; a box-box top-up or a sliding
+    // vertex's new normal force changes forces alone.
     if (stdx::any_of(slips || landings || limits))
-      articulatedBodyForward(m, w);
-    else
-      articulatedForces(m, w);
+      articulatedInertiasChanged(m, w, w.slipped.data(), w.limit_switched.data(), w.rebuild.data());
+    articulatedForces(m, w);
   }
   if (m.options.ground) blockFinishGroundContacts(m, w, true);
 

@@ -5,7 +5,8 @@ namespace engine {
 template <class L>
 BlockWorkspaceT<L>::BlockWorkspaceT(const Model& m)
     : TreeData<L>(m), f_ground(m.numBodies()), f_other(m.numBodies()), target(m.numJoints()),
-      torque_input(m.numJoints()), limit_force(m.numJoints()), anchor(m.numGroundPoints()),
+      torque_input(m.numJoints()), limit_force(m.numJoints()),
+      limit_switched(m.numJoints(), 0), rebuild(m.numBodies(), 0), anchor(m.numGroundPoints()),
       ground_mode(m.numGroundPoints()), ground_force(m.numGroundPoints()), ground_points(m.numGroundPoints()),
       slipped(m.numBodies(), 0), box_centre(m.numBoxes()), momentum_valid(false), self_contacts(kWidth, SelfContacts(m)) {
   for (GroundPoint& gp : ground_points) {

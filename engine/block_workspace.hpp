@@ -55,6 +55,9 @@ struct alignas(kApartBytes) BlockWorkspaceT : TreeData<L> {
   // Per joint: servo target and given torque (inputs), and the limit
   // switched on by a later pass (+1 upper, -1 lower, 0).
   ApartVector<L> target, torque_input, limit_force;
+  // Per joint: 1 when the last blockMissedLimits switched its limit on in
+  // any lane; per body: articulatedInertiasChanged's scratch.
+  ApartVector<unsigned char> limit_switched, rebuild;
   // Per box vertex: the persistent contact state (the anchor, in W or, in
   // float, from the lane's root origin; mode 0 free / 1 sliding / 2
   // sticking; the last normal force) and this step's contact.

@@ -85,6 +85,14 @@ template <class T>
 void articulatedInertias(const Model& m, TreeData<T>& t);
 template <class T>
 void articulatedForces(const Model& m, TreeData<T>& t);
+// The inertia half again after a corrective pass changed the implicit terms
+// of some bodies (body_changed[i]: implicit_body, has_implicit) and some
+// joints (joint_changed[j]: implicit[j]), nothing else: only those bodies and
+// their ancestors are rebuilt, with the same bits as articulatedInertias.
+// rebuild: scratch, one byte per body.
+template <class T>
+void articulatedInertiasChanged(const Model& m, TreeData<T>& t, const unsigned char* body_changed,
+                                const unsigned char* joint_changed, unsigned char* rebuild);
 
 // Spatial momentum about W's origin, and the total external force f_ext
 // about it; the L forms are about L's origin (the root origin).

@@ -3,9 +3,12 @@
 // (H qdd + C = tau) and RNEA (inverse dynamics).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/Cholesky>
 
 #include "engine/reference_dynamics.hpp"
+#include "ubot/catalogue.hpp"
 #include "test_models.hpp"
 
 using namespace testing_models;
@@ -187,6 +190,72 @@ TEST_P(WormDynamics, ForcesHalfAfterNewForcesEqualsAWholePass) {
     for (int i = 0; i < c.m.numBodies(); ++i)
       for (int k = 0; k < 6; ++k) ASSERT_EQ(c.t.a[i].e[k], whole.a[i].e[k]) << "body " << i;
     for (int j = 0; j < c.m.numJoints(); ++j) ASSERT_EQ(c.t.qdd[j], whole.qdd[j]) << "joint " << j;
+  }
+}
+
+// The step's corrective pass after a slip or a limit: the inertias rebuilt
+// only for the bodies whose implicit terms changed and their ancestors give
+// the bits of a whole pass, under the symmetric law and the general one
+// (sliding friction tied to the implicit normal force), for a chain and for
+// a tree with branches.
+void expectChangedInertiasEqualAWholePass(DynCase& c, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int nb = c.m.numBodies(), nj = c.m.numJoints();
+  std::vector<unsigned char> body_changed(nb), joint_changed(nj), rebuild(nb);
+  int rebuilt = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    c.randomize(rng);
+    const auto contact = [&](int i) {  // a random implicit term, zero for some bodies
+      c.t.has_implicit[i] = u(rng) > 0;
+      algebra::setZero(c.t.implicit_body[i]);
+      if (c.t.has_implicit[i])
+        for (int k = 0; k < 36; ++k)
+          c.t.implicit_body[i].e[k] = (k % 7 == 0 ? 0.2 : 0.0) + (c.m.options.sliding_friction_implicit ? 0.01 * u(rng) : 0.0);
+    };
+    for (int i = 0; i < nb; ++i) contact(i);
+    for (double& d : c.t.implicit) d = u(rng) > 0 ? 0.01 * (1 + u(rng)) : 0.0;
+    articulatedBodyForward(c.m, c.t);
+    // A few bodies and joints change, as a slip or a limit changes them.
+    for (int i = 0; i < nb; ++i)
+      if ((body_changed[i] = u(rng) > 0.8)) contact(i);
+    for (int j = 0; j < nj; ++j)
+      if ((joint_changed[j] = u(rng) > 0.8)) c.t.implicit[j] = c.t.implicit[j] > 0 ? 0.0 : 0.02;
+    TreeData<double> whole = c.t;
+    articulatedBodyForward(c.m, whole);
+    articulatedInertiasChanged(c.m, c.t, body_changed.data(), joint_changed.data(), rebuild.data());
+    articulatedForces(c.m, c.t);
+    for (int i = 0; i < nb; ++i) {
+      rebuilt += rebuild[i];
+      for (int k = 0; k < 6; ++k) ASSERT_EQ(c.t.a[i].e[k], whole.a[i].e[k]) << "trial " << trial << ", body " << i;
+      for (int k = 0; k < 36; ++k) ASSERT_EQ(c.t.IA[i].e[k], whole.IA[i].e[k]) << "trial " << trial << ", body " << i;
+    }
+    for (int j = 0; j < nj; ++j) ASSERT_EQ(c.t.qdd[j], whole.qdd[j]) << "trial " << trial << ", joint " << j;
+  }
+  // Not every body every time: else this is articulatedInertias again.
+  if (nb > 2) EXPECT_LT(rebuilt, 30 * nb);
+  EXPECT_GT(rebuilt, 0);
+}
+
+TEST_P(WormDynamics, ChangedInertiasEqualAWholePass) {
+  for (const bool general : {false, true}) {
+    Model m = ubot::buildWorm(moduleDescription(), GetParam()).model;
+    m.options.sliding_friction_implicit = general;
+    DynCase c(m);
+    expectChangedInertiasEqualAWholePass(c, 23 + GetParam());
+  }
+}
+
+TEST(TreeDynamics, ChangedInertiasEqualAWholePassOnABranchedRobot) {
+  for (const bool general : {false, true}) {
+    Model m = ubot::buildNamedRobot(moduleDescription(), "four-legged").model;
+    m.options.sliding_friction_implicit = general;
+    int branches = 0;  // bodies with two children or more: the order of the shares matters
+    for (int i = 0; i < m.numBodies(); ++i)
+      branches += std::count(m.parent.begin() + 1, m.parent.end(), i) > 1;
+    ASSERT_GT(branches, 0);
+    DynCase c(m);
+    expectChangedInertiasEqualAWholePass(c, 29);
   }
 }
 
