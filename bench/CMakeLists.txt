@@ -9,7 +9,7 @@ add_subdirectory(peers)
 add_subdirectory(validation)
 
 # `ubot bench`'s run, ours then the peers, and its report.
-add_library(ubot_bench bench_run.cpp bench_report.cpp)
+add_library(ubot_bench bench_run.cpp bench_report.cpp bench_scaling.cpp)
 target_link_libraries(ubot_bench PUBLIC ubot_bench_peers nlohmann_json::nlohmann_json PRIVATE TBB::tbb)
 
 # Our engine: the whole step for worm-4/8/16 at batch 1 .. 256, and its

@@ -83,6 +83,32 @@ TEST(BenchCli, TextNamesEveryEngineAndTheRatio) {
   EXPECT_TRUE(contains(r.out, UBOT_HAVE_BULLET ? "Bullet 3" : "libbullet-dev"));
 }
 
+// --against: both robots' runs in one record, and each engine's cost per
+// robot-step against the other robot's, from those two runs' own rates.
+TEST(BenchCli, AgainstReportsEachEnginesCostPerRobotStepFromBothRuns) {
+  const cli::Result r = run("bench --robot worm-4 --against worm-2 --batch 2 --seconds 0.1 --repetitions 1 --peers --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["robot"], "worm-4");
+  EXPECT_EQ(j["against_run"]["robot"], "worm-2");
+  const auto& cost = j["cost_per_robot_step"];
+  EXPECT_EQ(cost["against"], "worm-2");
+  ASSERT_EQ(cost["engines"].size(), j["engines"].size());
+  for (const auto& [name, e] : cost["engines"].items()) {
+    SCOPED_TRACE(name);
+    const double rate = j["engines"][name]["robot_steps_per_s"]["median"];
+    const double against_rate = j["against_run"]["engines"][name]["robot_steps_per_s"]["median"];
+    EXPECT_DOUBLE_EQ(e["us_per_robot_step"].get<double>(), 1e6 / rate);
+    EXPECT_DOUBLE_EQ(e["against_us_per_robot_step"].get<double>(), 1e6 / against_rate);
+    EXPECT_DOUBLE_EQ(e["ratio"].get<double>(), against_rate / rate);
+    EXPECT_EQ(e["contacts_per_robot_step"], j["engines"][name]["mean_contacts"]);
+    EXPECT_EQ(e["against_contacts_per_robot_step"], j["against_run"]["engines"][name]["mean_contacts"]);
+  }
+  const cli::Result text = run("bench --robot worm-4 --against worm-2 --batch 2 --seconds 0.1 --repetitions 1");
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_TRUE(contains(text.out, "cost per robot-step, worm-4 against worm-2:")) << text.out;
+}
+
 void expectUsageError(const std::string& args, const std::string& message) {
   const cli::Result r = run(args);
   EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
@@ -99,6 +125,8 @@ TEST(BenchCli, BadOptionsGetOneLineAndExitCode2) {
   expectUsageError("bench --controller hop", "allowed: independent, wave, two-joint-wave");
   expectUsageError("bench --batch many", "--batch");
   expectUsageError("bench --module /nonexistent.json", "/nonexistent.json: cannot open");
+  expectUsageError("bench --against snail", "unknown robot 'snail'; allowed: worm-1 .. worm-32");
+  expectUsageError("bench --against worm-2 --evolve", "--against: not with --evolve or --fidelity");
 }
 
 // --precision float: our engine in float lanes, twice the robots per block.

@@ -1,5 +1,5 @@
-// ubot bench: options and checks; the run and the report are bench/bench_run.hpp
-// and bench/bench_report.hpp.
+// ubot bench: options and checks; the run and the report are bench/bench_run.hpp,
+// bench/bench_report.hpp and bench/bench_scaling.hpp.
 #include "bench_command.hpp"
 
 #include <unistd.h>
@@ -10,6 +10,7 @@
 #include "bench/bench_evolve.hpp"
 #include "bench/bench_fidelity.hpp"
 #include "bench/bench_report.hpp"
+#include "bench/bench_scaling.hpp"
 #include "commands.hpp"
 #include "ubot/catalogue.hpp"
 #include "ubot/precision.hpp"
@@ -57,6 +58,9 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   b->add_option("--concurrent-runs", o.concurrent_runs,
                 "With --evolve: runs evolved at once (default: as ubot evolve's; 1: one run's batch on every thread)");
   b->add_option("--pool-runs", o.pool_runs, "With --evolve: of those, runs evaluated as one batch (default: as ubot evolve's)");
+  b->add_option("--against", o.against,
+                "Also run this robot (same options) and report each engine's cost per robot-step against it, "
+                "e.g. --robot worm-16 --against worm-8");
   b->add_option("--precision", o.precision,
                 "Our engine's arithmetic: double, or float (twice the robots per SIMD register)")
       ->capture_default_str();
@@ -112,6 +116,28 @@ int runFidelityBench(const BenchOptions& o, const ubot::ModuleDescription& d) {
   return 0;
 }
 
+// The episodes of `robot` under the options (genes drawn for that robot).
+bench::BenchCase benchCase(const BenchOptions& o, const ubot::ModuleDescription& d, const std::string& robot,
+                           engine::Precision precision) {
+  bench::BenchCase c;
+  c.seconds = episodeSeconds(o.seconds, d.episode_seconds);
+  c.controller = ubot::parseController(o.controller);
+  c.robot = ubot::buildNamedRobot(d, robot);
+  c.robot.model.options.precision = precision;
+  ubot::checkControllerFits(c.controller, c.robot);
+  c.batch = o.batch;
+  c.threads = o.threads;
+  c.repetitions = o.repetitions;
+  c.seed = o.seed;
+  c.mujoco_timeconst = o.mujoco_timeconst;
+  c.genes = bench::uniformGenes(c.controller, c.robot, c.batch, c.seed);
+  if (const ubot::BodySpec* box = bench::moduleBox(d)) {
+    c.box_mass = box->mass;
+    c.box_size = box->collision_box;
+  }
+  return c;
+}
+
 }  // namespace
 
 int runBench(const BenchOptions& o) {
@@ -121,6 +147,8 @@ int runBench(const BenchOptions& o) {
     throw ubot::InputError("--threads " + std::to_string(o.threads) + ": allowed 1 .. " +
                            std::to_string(kMaxThreads));
   const engine::Precision precision = ubot::parsePrecision(o.precision, "--precision");
+  if (!o.against.empty() && (o.evolve || o.fidelity != 0))
+    throw ubot::InputError("--against: not with --evolve or --fidelity (it compares episodes of two robots)");
   if (o.evolve) return runEvolveBench(o);
   if (o.repetitions < 1 || o.repetitions > kMaxRepetitions)
     throw ubot::InputError("--repetitions " + std::to_string(o.repetitions) + ": allowed 1 .. " +
@@ -128,29 +156,26 @@ int runBench(const BenchOptions& o) {
   const ubot::ModuleDescription d =
       ubot::loadModuleDescription(o.module_file.empty() ? ubot::defaultModuleFile() : o.module_file);
   if (o.fidelity != 0) return runFidelityBench(o, d);
-  bench::BenchCase c;
-  c.seconds = episodeSeconds(o.seconds, d.episode_seconds);
-  c.controller = ubot::parseController(o.controller);
-  c.robot = ubot::buildNamedRobot(d, o.robot);
-  c.robot.model.options.precision = precision;
-  ubot::checkControllerFits(c.controller, c.robot);
-  c.batch = o.batch;
-  c.threads = o.threads;
-  c.repetitions = o.repetitions;
-  c.seed = o.seed;
   if (!(o.mujoco_timeconst > 0 && o.mujoco_timeconst <= 1))
     throw ubot::InputError("--mujoco-timeconst: allowed 0 < seconds <= 1");
-  c.mujoco_timeconst = o.mujoco_timeconst;
-  c.genes = bench::uniformGenes(c.controller, c.robot, c.batch, c.seed);
-  if (const ubot::BodySpec* box = bench::moduleBox(d)) {
-    c.box_mass = box->mass;
-    c.box_size = box->collision_box;
+  const bench::BenchCase c = benchCase(o, d, o.robot, precision);
+  if (o.against.empty()) {
+    const bench::BenchRun run = bench::runBench(c, o.peers, progress);
+    std::cout << (o.json ? bench::benchJson(c, run).dump(2) + "\n" : bench::benchText(c, run));
+    return 0;
   }
+  const bench::BenchCase a = benchCase(o, d, o.against, precision);  // both checked before either runs
   const bench::BenchRun run = bench::runBench(c, o.peers, progress);
-  if (o.json)
-    std::cout << bench::benchJson(c, run).dump(2) << "\n";
-  else
-    std::cout << bench::benchText(c, run);
+  const bench::BenchRun against = bench::runBench(a, o.peers, progress);
+  const std::vector<bench::ScalingRow> rows = bench::scalingRows(run, against);
+  if (o.json) {
+    nlohmann::json j = bench::benchJson(c, run);
+    j["against_run"] = bench::benchJson(a, against);
+    j["cost_per_robot_step"] = bench::scalingJson(a, rows);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << bench::benchText(c, run) << "\n" << bench::benchText(a, against) << "\n" << bench::scalingText(c, a, rows);
+  }
   return 0;
 }
 

@@ -26,6 +26,7 @@ struct BenchOptions {
   int concurrent_runs = 0;  // 0: as many as threads
   int pool_runs = 0;        // 0: 1
   std::string precision = "double";  // of our engine's lanes
+  std::string against;      // another robot: each engine's cost per robot-step against it
   int fidelity = 0;         // > 0: float against double on this many random controllers instead
 };
 
