@@ -1,6 +1,8 @@
 #include "block_step.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <type_traits>
 
 #include "block_contacts.hpp"
@@ -103,6 +105,16 @@ void gather(const Model& m, const BatchState& s, int block, BlockWorkspace& w, L
   }
 }
 
+// A step that does not load the state (Residency): only its inputs.
+void gatherInputs(const Model& m, const BatchState& s, int block, BlockWorkspace& w) {
+  const int count = s.block(block).count;
+  const Soa::RowsOf<const double> target = s.target.block(block), torque = s.torque.block(block);
+  for (int j = 0; j < m.numJoints(); ++j) {
+    w.target[j] = Soa::load<Lanes>(target.row(j), count);
+    w.torque_input[j] = Soa::load<Lanes>(torque.row(j), count);
+  }
+}
+
 // A masked store: a full block writes its kept lanes in one instruction (an
 // unmasked one when every lane is kept: float lanes then convert in
 // registers, not element by element); the last, short block lane by lane.
@@ -182,14 +194,26 @@ void sumForces(const Model& m, BlockWorkspace& w, const ApartVector<V6>& f_other
 }  // namespace
 
 // One step of the block's lanes, all in lockstep (docs/engine.md, "The step").
-void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, long step_index) {
+bool UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, long step_index, Residency r) {
   const BatchState::Block& b = s.block(block);
   BlockWorkspace& w = s.workspaces<Lanes>()[b.index];
   const int first = b.first, count = b.count;
   bool live[kLaneWidth];
   for (int l = 0; l < kLaneWidth; ++l) live[l] = l < count && !s.failed[first + l];
   LaneOrigin origin;
-  gather(m, s, block, w, origin);
+  const bool load = r.load || kRelativePositions, store = r.store || kRelativePositions;
+  if (load) {
+    gather(m, s, block, w, origin);
+    if (r.restore) {
+      std::copy(std::begin(w.contact_points_stored), std::end(w.contact_points_stored), w.contact_points);
+      w.pass_counts = w.pass_counts_stored;
+    } else {
+      std::copy(std::begin(w.contact_points), std::end(w.contact_points), w.contact_points_stored);
+      w.pass_counts_stored = w.pass_counts;
+    }
+  } else {
+    gatherInputs(m, s, block, w);
+  }
   const double h = m.options.dt;
   const bool floating = !m.options.fixed_base;
   ApartVector<V6>& f_other = w.f_other;
@@ -299,6 +323,13 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   w.momentum_valid = Mask(floating);
 
   const Mask ok = healthy(m, w);
+  if (!store) {  // a failed lane's last good state is not in the batch: the caller steps again
+    for (int l = 0; l < kLaneWidth; ++l)
+      if (live[l] && !ok[l]) return false;
+    for (int l = 0; l < kLaneWidth; ++l)
+      if (live[l]) w.contact_points[l] += ground_points[l] + w.contacts[l];
+    return true;
+  }
   bool keep[kLaneWidth];
   for (int l = 0; l < kLaneWidth; ++l) {
     keep[l] = live[l] && ok[l];
@@ -311,6 +342,9 @@ void UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
     w.contact_points[l] += ground_points[l] + w.contacts[l];
   }
   scatter(m, w, block, keep, origin, s);
+  std::copy(std::begin(w.contact_points), std::end(w.contact_points), w.contact_points_stored);
+  w.pass_counts_stored = w.pass_counts;
+  return true;
 }
 
 }  // namespace engine

@@ -6,9 +6,23 @@
 
 namespace engine {
 
+// What a step moves between the batch state and the block's workspace.
+// runBlocks keeps a double block's state in its workspace between the steps
+// whose state a hook reads: load, the state from the batch (else only the
+// inputs, target and torque, and the workspace's own state goes on); store,
+// the state back; restore, with load: the contact counts as they were at
+// the last load or store (a replay). Float blocks always load and store
+// (their positions are re-based at every load).
+struct Residency {
+  bool load = true, store = true, restore = false;
+};
+
+// One step; false when a lane failed in a step that did not store. The
+// batch then lacks that lane's last good state, and nothing of the step was
+// written: the caller steps again from the last store, storing every step.
 #define UBOT_DECLARE_STEP_BLOCK(ns) \
   namespace ns {                    \
-  void stepBlock(const Model& m, BatchState& s, int block, long step_index); \
+  bool stepBlock(const Model& m, BatchState& s, int block, long step_index, Residency r); \
   }
 UBOT_DECLARE_STEP_BLOCK(block_f64)
 UBOT_DECLARE_STEP_BLOCK(block_f64h)

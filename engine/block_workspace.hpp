@@ -102,6 +102,9 @@ struct alignas(kApartBytes) BlockWorkspaceT : TreeData<L> {
   int contacts[kWidth] = {};
   double contact_points[kWidth] = {};  // per lane: ground + box-box contact points so far
   PassCounts pass_counts;
+  // Both as of the block's last load or store (block_step.hpp, Residency).
+  double contact_points_stored[kWidth] = {};
+  PassCounts pass_counts_stored;
 };
 
 #ifdef UBOT_FLOAT_LANES

@@ -1,6 +1,7 @@
 #include "step.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <mutex>
 
 #include <tbb/blocked_range.h>
@@ -14,15 +15,16 @@ namespace engine {
 
 namespace {
 
-void stepBlock(const Model& m, BatchState& s, int block, long step_index) {
+bool stepBlock(const Model& m, BatchState& s, int block, long step_index, Residency r = {}) {
   switch (s.block(block).kind) {
-    case BlockKind::Double: return block_f64::stepBlock(m, s, block, step_index);
-    case BlockKind::DoubleHalf: return block_f64h::stepBlock(m, s, block, step_index);
-    case BlockKind::DoubleQuarter: return block_f64q::stepBlock(m, s, block, step_index);
-    case BlockKind::Float: return block_f32::stepBlock(m, s, block, step_index);
-    case BlockKind::FloatHalf: return block_f32h::stepBlock(m, s, block, step_index);
-    case BlockKind::FloatQuarter: return block_f32q::stepBlock(m, s, block, step_index);
+    case BlockKind::Double: return block_f64::stepBlock(m, s, block, step_index, r);
+    case BlockKind::DoubleHalf: return block_f64h::stepBlock(m, s, block, step_index, r);
+    case BlockKind::DoubleQuarter: return block_f64q::stepBlock(m, s, block, step_index, r);
+    case BlockKind::Float: return block_f32::stepBlock(m, s, block, step_index, r);
+    case BlockKind::FloatHalf: return block_f32h::stepBlock(m, s, block, step_index, r);
+    case BlockKind::FloatQuarter: return block_f32q::stepBlock(m, s, block, step_index, r);
   }
+  return true;
 }
 
 }  // namespace
@@ -56,19 +58,55 @@ long sliceLength(long left) { return std::clamp(left / 4, std::min(left, kMinSli
 // stepped on a tie, to keep its cache). So a block may move between threads
 // and the threads finish together: 8 + 8 + 4 lanes on 2 threads take
 // (8 + 8 + 4) / 2, not 8 + 4. A block's bits do not depend on its thread.
-void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& before, const BlockHook& after) {
+//
+// Between the steps after reads and a slice's end, a block's state stays in
+// its workspace (Residency): the batch state is written only where someone
+// reads it. A lane that fails in between (in the step, or failed by before)
+// would lack its last good state, so the block steps again from the last
+// store, storing every step, with the failures and contact counts as they
+// were there: the bits of stepping step by step.
+void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& before, const BlockHook& after,
+               long after_every) {
   const int blocks = s.blocks();
+  const double dt = m.options.dt;
+  if (after_every < 1) after_every = 1;
   // n steps of block b; its progress written once, at the end (the blocks'
   // progress shares lines).
   auto run = [&](int b, long n) {
     BatchState::Progress& p = s.progress[b];
     const int first = s.block(b).first, count = s.block(b).count;
-    double t = p.t;
+    // The block's failures at its last store, and that store's step and time.
+    std::uint8_t failed[lanes::kFloatWidth];
+    long failed_step[lanes::kFloatWidth];
+    long stored = p.done;
+    double t = p.t, t_stored = p.t;
+    const auto keep = [&](long k) {
+      stored = k, t_stored = t;
+      for (int l = 0; l < count; ++l) failed[l] = s.failed[first + l], failed_step[l] = s.failed_step[first + l];
+    };
+    const auto newFailure = [&] {
+      for (int l = 0; l < count; ++l)
+        if (s.failed[first + l] != failed[l]) return true;
+      return false;
+    };
+    keep(p.done);
     for (long k = p.done, end = p.done + n; k < end; ++k) {
       if (before) before(first, count, k, t);
-      stepBlock(m, s, b, s.steps + k);
-      t += m.options.dt;
-      if (after) after(first, count, k, t);
+      const bool store = k + 1 == end || (after && (k + 1) % after_every == 0);
+      const bool again = (k > stored && newFailure()) || !stepBlock(m, s, b, s.steps + k, {k == stored, store});
+      if (again) {
+        for (int l = 0; l < count; ++l) s.failed[first + l] = failed[l], s.failed_step[first + l] = failed_step[l];
+        t = t_stored;
+        for (long i = stored; i <= k; ++i) {
+          if (before) before(first, count, i, t);
+          stepBlock(m, s, b, s.steps + i, {true, true, i == stored});
+          t += dt;
+        }
+      } else {
+        t += dt;
+      }
+      if (store || again) keep(k + 1);
+      if (after && (k + 1) % after_every == 0) after(first, count, k, t);
     }
     p.t = t;
     p.done += n;

@@ -233,7 +233,9 @@ void expectChangedInertiasEqualAWholePass(DynCase& c, unsigned seed) {
     for (int j = 0; j < nj; ++j) ASSERT_EQ(c.t.qdd[j], whole.qdd[j]) << "trial " << trial << ", joint " << j;
   }
   // Not every body every time: else this is articulatedInertias again.
-  if (nb > 2) EXPECT_LT(rebuilt, 30 * nb);
+  if (nb > 2) {
+    EXPECT_LT(rebuilt, 30 * nb);
+  }
   EXPECT_GT(rebuilt, 0);
 }
 

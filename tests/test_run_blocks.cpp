@@ -121,4 +121,71 @@ TEST(RunBlocks, EachBlockSeesItsStepsInOrderWithTheBitsOfStepByStep) {
   for (int l = 0; l < kLanes; ++l) EXPECT_EQ(s.contactPoints(l), ref.contactPoints(l)) << "lane " << l;
 }
 
+// Blocks kept in their workspaces between the steps whose state a hook
+// reads (after_every): the hook sees the state step() would give there, and
+// lanes that fail in between, one diverging (a huge torque from step 137)
+// and one failed by before (step 253, as an episode fails a target that is
+// not a number), are frozen at their last good state, at the same step, with
+// the same contact counts, as when stepping step by step.
+TEST(RunBlocks, BlocksKeptBetweenHookStepsGiveTheBitsAndFailuresOfStepByStep) {
+  const ubot::Robot r = ubot::buildWorm(moduleDescription(), 4);
+  const Model& m = r.model;
+  const long steps = 400, every = 10;
+  const int diverging = 3, failed_by_hook = engine::lanes::kDoubleWidth + 1;
+  const auto inputs = [&](BatchState& s, int first, int count, long k, double t) {
+    setTargets(r, s, first, count, t);
+    for (int l = first; l < first + count; ++l) {
+      if (l == diverging) s.torque(0, l) = k >= 137 ? 1e30 : 0.0;
+      if (l == failed_by_hook && k == 253 && !s.failed[l]) s.failed[l] = 1, s.failed_step[l] = k - 1;
+    }
+  };
+  const auto lanesState = [&](const BatchState& s, int first, int count) {
+    std::vector<double> out;
+    for (int l = first; l < first + count; ++l)
+      for (int j = 0; j < m.numJoints(); ++j) out.push_back(s.q(j, l)), out.push_back(s.qd(j, l));
+    return out;
+  };
+
+  BatchState ref(m, kLanes);
+  for (int l = 0; l < kLanes; ++l) ref.set(m, l, r.rest);
+  std::vector<std::vector<double>> ref_seen;  // the whole batch after each every-th step
+  for (long k = 0; k < steps; ++k) {
+    inputs(ref, 0, kLanes, k, ref.time);
+    step(m, ref);
+    if ((k + 1) % every == 0) ref_seen.push_back(lanesState(ref, 0, kLanes));
+  }
+  ASSERT_TRUE(ref.failed[diverging]);
+  ASSERT_EQ(ref.failed_step[failed_by_hook], 252);
+
+  for (const int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    BatchState s(m, kLanes);
+    for (int l = 0; l < kLanes; ++l) s.set(m, l, r.rest);
+    std::vector<std::vector<long>> seen_k(3);
+    long mismatches = 0;
+    const engine::BlockHook before = [&](int first, int count, long k, double t) { inputs(s, first, count, k, t); };
+    const engine::BlockHook after = [&](int first, int count, long k, double) {
+      const int b = s.blockOfLane(first);
+      seen_k[b].push_back(k);
+      const std::vector<double> mine = lanesState(s, first, count), all = ref_seen[k / every];
+      if (std::memcmp(mine.data(), all.data() + 2 * m.numJoints() * first, mine.size() * sizeof(double)) != 0)
+        ++mismatches;
+    };
+    runBlocks(m, s, steps, before, after, every);
+    EXPECT_EQ(mismatches, 0);
+    for (int b = 0; b < 3; ++b) {
+      ASSERT_EQ(seen_k[b].size(), static_cast<std::size_t>(steps / every)) << "block " << b;
+      for (std::size_t i = 0; i < seen_k[b].size(); ++i) EXPECT_EQ(seen_k[b][i], static_cast<long>(every * (i + 1) - 1));
+    }
+    const std::vector<double> a = finalState(m, s), b = finalState(m, ref);
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+    for (int l = 0; l < kLanes; ++l) {
+      EXPECT_EQ(s.failed[l], ref.failed[l]) << "lane " << l;
+      EXPECT_EQ(s.failed_step[l], ref.failed_step[l]) << "lane " << l;
+      EXPECT_EQ(s.contactPoints(l), ref.contactPoints(l)) << "lane " << l;
+    }
+  }
+}
+
 }  // namespace

@@ -78,7 +78,7 @@ std::vector<EpisodeResult> runEpisodes(const Robot& r, const Controller& c, cons
   } else {  // every block runs its episode in slices, with no join between blocks
     engine::runBlocks(
         m, s, steps, [&](int first, int n, long k, double t) { setTargets(first, n, t, k); },
-        [&](int first, int n, long k, double) { sample(first, n, k); });
+        [&](int first, int n, long k, double) { sample(first, n, k); }, per_sample);
   }
   for (int l = 0; l < count; ++l) {
     out[l].failed = s.failed[l] != 0;
