@@ -105,6 +105,22 @@ void gather(const Model& m, const BatchState& s, int block, BlockWorkspace& w, L
   }
 }
 
+// A float step that does not load (Residency): the positions re-based on
+// each lane's new root origin as a scatter and a gather would do it, in the
+// same double operations (so with the same bits), without the batch state.
+void rebase(const Model& m, BlockWorkspace& w, LaneOrigin& origin) {
+  LaneOrigin last;
+  for (int k = 0; k < 3; ++k) {
+    last.e[k].copy_from(w.lane_origin[k], stdx::element_aligned);
+    origin.e[k] = last.e[k] + widen(w.root_p.e[k]);
+    w.root_p.e[k] = 0.0;
+  }
+  const Vec3& n = m.options.ground_normal;
+  w.ground_offset = narrow(m.options.ground_offset - (n.x() * origin.e[0] + n.y() * origin.e[1] + n.z() * origin.e[2]));
+  for (int r = 0; r < m.numGroundPoints(); ++r)
+    for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = narrow(Wide(last.e[k] + widen(w.anchor[r].e[k])) - origin.e[k]);
+}
+
 // A step that does not load the state (Residency): only its inputs.
 void gatherInputs(const Model& m, const BatchState& s, int block, BlockWorkspace& w) {
   const int count = s.block(block).count;
@@ -201,7 +217,7 @@ bool UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   bool live[kLaneWidth];
   for (int l = 0; l < kLaneWidth; ++l) live[l] = l < count && !s.failed[first + l];
   LaneOrigin origin;
-  const bool load = r.load || kRelativePositions, store = r.store || kRelativePositions;
+  const bool load = r.load, store = r.store;
   if (load) {
     gather(m, s, block, w, origin);
     if (r.restore) {
@@ -212,8 +228,11 @@ bool UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
       w.pass_counts_stored = w.pass_counts;
     }
   } else {
+    if constexpr (kRelativePositions) rebase(m, w, origin);
     gatherInputs(m, s, block, w);
   }
+  if constexpr (kRelativePositions)
+    for (int k = 0; k < 3; ++k) origin.e[k].copy_to(w.lane_origin[k], stdx::element_aligned);
   const double h = m.options.dt;
   const bool floating = !m.options.fixed_base;
   ApartVector<V6>& f_other = w.f_other;

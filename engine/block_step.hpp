@@ -11,8 +11,9 @@ namespace engine {
 // whose state a hook reads: load, the state from the batch (else only the
 // inputs, target and torque, and the workspace's own state goes on); store,
 // the state back; restore, with load: the contact counts as they were at
-// the last load or store (a replay). Float blocks always load and store
-// (their positions are re-based at every load).
+// the last load or store (a replay). A float block that does not load
+// re-bases its positions on each lane's new root origin in its workspace,
+// with the double operations a store and a load would do.
 struct Residency {
   bool load = true, store = true, restore = false;
 };

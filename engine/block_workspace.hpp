@@ -102,6 +102,9 @@ struct alignas(kApartBytes) BlockWorkspaceT : TreeData<L> {
   int contacts[kWidth] = {};
   double contact_points[kWidth] = {};  // per lane: ground + box-box contact points so far
   PassCounts pass_counts;
+  // Float: each lane's root origin in W, in double, that the block's
+  // positions are taken from (block_step.cpp), kept for a step that does not load.
+  alignas(64) double lane_origin[3][kWidth] = {};
   // Both as of the block's last load or store (block_step.hpp, Residency).
   double contact_points_stored[kWidth] = {};
   PassCounts pass_counts_stored;

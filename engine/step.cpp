@@ -89,11 +89,22 @@ void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& befor
         if (s.failed[first + l] != failed[l]) return true;
       return false;
     };
+    // A block with a failed lane steps as step() does, that lane reloaded
+    // frozen at every step: left to run away in the workspace it could move
+    // its neighbours' bits (SIMD sin and cos choose their range reduction
+    // for the whole register).
+    const auto anyFailed = [&] {
+      for (int l = 0; l < count; ++l)
+        if (failed[l]) return true;
+      return false;
+    };
     keep(p.done);
     for (long k = p.done, end = p.done + n; k < end; ++k) {
       if (before) before(first, count, k, t);
-      const bool store = k + 1 == end || (after && (k + 1) % after_every == 0);
-      const bool again = (k > stored && newFailure()) || !stepBlock(m, s, b, s.steps + k, {k == stored, store});
+      const bool each_step = anyFailed();
+      const bool store = each_step || k + 1 == end || (after && (k + 1) % after_every == 0);
+      const bool again =
+          (k > stored && newFailure()) || !stepBlock(m, s, b, s.steps + k, {each_step || k == stored, store});
       if (again) {
         for (int l = 0; l < count; ++l) s.failed[first + l] = failed[l], s.failed_step[first + l] = failed_step[l];
         t = t_stored;

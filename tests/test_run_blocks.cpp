@@ -127,8 +127,11 @@ TEST(RunBlocks, EachBlockSeesItsStepsInOrderWithTheBitsOfStepByStep) {
 // and one failed by before (step 253, as an episode fails a target that is
 // not a number), are frozen at their last good state, at the same step, with
 // the same contact counts, as when stepping step by step.
-TEST(RunBlocks, BlocksKeptBetweenHookStepsGiveTheBitsAndFailuresOfStepByStep) {
-  const ubot::Robot r = ubot::buildWorm(moduleDescription(), 4);
+class RunBlocksKept : public ::testing::TestWithParam<engine::Precision> {};
+
+TEST_P(RunBlocksKept, BetweenHookStepsGiveTheBitsAndFailuresOfStepByStep) {
+  ubot::Robot r = ubot::buildWorm(moduleDescription(), 4);
+  r.model.options.precision = GetParam();  // float: its positions re-based in the workspace
   const Model& m = r.model;
   const long steps = 400, every = 10;
   const int diverging = 3, failed_by_hook = engine::lanes::kDoubleWidth + 1;
@@ -162,7 +165,7 @@ TEST(RunBlocks, BlocksKeptBetweenHookStepsGiveTheBitsAndFailuresOfStepByStep) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     BatchState s(m, kLanes);
     for (int l = 0; l < kLanes; ++l) s.set(m, l, r.rest);
-    std::vector<std::vector<long>> seen_k(3);
+    std::vector<std::vector<long>> seen_k(s.blocks());
     long mismatches = 0;
     const engine::BlockHook before = [&](int first, int count, long k, double t) { inputs(s, first, count, k, t); };
     const engine::BlockHook after = [&](int first, int count, long k, double) {
@@ -174,7 +177,7 @@ TEST(RunBlocks, BlocksKeptBetweenHookStepsGiveTheBitsAndFailuresOfStepByStep) {
     };
     runBlocks(m, s, steps, before, after, every);
     EXPECT_EQ(mismatches, 0);
-    for (int b = 0; b < 3; ++b) {
+    for (int b = 0; b < s.blocks(); ++b) {
       ASSERT_EQ(seen_k[b].size(), static_cast<std::size_t>(steps / every)) << "block " << b;
       for (std::size_t i = 0; i < seen_k[b].size(); ++i) EXPECT_EQ(seen_k[b][i], static_cast<long>(every * (i + 1) - 1));
     }
@@ -187,5 +190,8 @@ TEST(RunBlocks, BlocksKeptBetweenHookStepsGiveTheBitsAndFailuresOfStepByStep) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Precisions, RunBlocksKept, ::testing::Values(engine::Precision::Double, engine::Precision::Float),
+                         [](const auto& info) { return info.param == engine::Precision::Double ? "Double" : "Float"; });
 
 }  // namespace
