@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
+#include "box_cull.hpp"
 #include "self_contacts.hpp"
 
 namespace engine {
@@ -66,6 +68,11 @@ void clearContact(BlockWorkspace::GroundPoint& gp, const V3& anchor) {
   gp.fn = 0.0;
   gp.ft = zero3();
 }
+
+// m: a face axis must separate a pair by more than this in a lane for the
+// lane to skip the narrow phase (box_cull.hpp; float's sums round by about
+// 1e-8 m here).
+constexpr double kCullMargin = std::is_same_v<Real, float> ? 1e-5 : 1e-9;
 
 PairBodies pairBodies(const BlockWorkspace& w, int l, int a, int b) {
   return {{a, b}, {lane(w.R[a], l), lane(w.R[b], l)}, {lane(w.p[a], l), lane(w.p[b], l)},
@@ -345,7 +352,12 @@ void blockSelfContacts(const Model& m, BlockWorkspace& w, const bool live[], Apa
   for (int k = 0; k < static_cast<int>(m.box_pairs.size()); ++k) {
     const auto [ia, ib] = m.box_pairs[k];
     const double reach = m.boxes[ia].half.norm() + m.boxes[ib].half.norm();
-    const Mask near = squaredNorm(w.box_centre[ia] - w.box_centre[ib]) <= reach * reach;
+    Mask near = squaredNorm(w.box_centre[ia] - w.box_centre[ib]) <= reach * reach;
+    if (stdx::none_of(near)) continue;
+    const Box& A = m.boxes[ia];
+    const Box& B = m.boxes[ib];
+    near = near && !separatedOnFaceAxes(mul(w.R[A.body], A.pose.R), A.half, mul(w.R[B.body], B.pose.R), B.half,
+                                        w.box_centre[ib] - w.box_centre[ia], kCullMargin);
     if (stdx::none_of(near)) continue;
     for (int l = 0; l < kLaneWidth; ++l) {
       if (!near[l] || !live[l]) continue;

@@ -1,6 +1,7 @@
 // Box-box contacts (engine/box_box.cpp) against known answers, FCL, and brute
 // force. The figures printed as "[ stats ]" are quoted in docs/box_box.md.
 #include "engine/box_box.hpp"
+#include "engine/box_cull.hpp"
 
 #include <gtest/gtest.h>
 
@@ -540,6 +541,60 @@ TEST(BoxBox, SwapGivesSameDepthOppositeNormal) {
     EXPECT_NEAR(ab.maxDepth(), ba.maxDepth(), 1e-12) << i;
     EXPECT_LT((ab.c[0].normal + ba.c[0].normal).norm(), 1e-12) << i;
   }
+}
+
+// The cull before the narrow phase (engine/box_cull.hpp): a lane it calls
+// apart is one collideBoxes finds no contact in, for random pairs from deep
+// overlap to a few centimetres apart, and for face-to-face pairs at gaps
+// near zero; it culls a good share of the separated ones.
+TEST(BoxCull, LanesCalledApartHaveNoContactInTheNarrowPhase) {
+  using engine::lanes::Lanes;
+  constexpr int W = engine::lanes::kLaneWidth;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vector3d ha(0.04, 0.04, 0.04), hb(0.03, 0.05, 0.02);
+  int culled = 0, separated = 0, touching = 0;
+  const auto check = [&](const Matrix3d* ra, const Matrix3d* rb, const Vector3d* pa, const Vector3d* pb) {
+    engine::algebra::M3<Lanes> RA, RB;
+    engine::algebra::V3<Lanes> d;
+    for (int l = 0; l < W; ++l) {
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) RA(r, c)[l] = ra[l](r, c), RB(r, c)[l] = rb[l](r, c);
+      for (int k = 0; k < 3; ++k) d.e[k][l] = pb[l][k] - pa[l][k];
+    }
+    const auto apart = engine::separatedOnFaceAxes(RA, ha, RB, hb, d, 1e-9);
+    for (int l = 0; l < W; ++l) {
+      const int n = collide(box(ha, pa[l], ra[l]), box(hb, pb[l], rb[l])).n;
+      if (apart[l]) EXPECT_EQ(n, 0) << "lane " << l;
+      culled += apart[l];
+      separated += n == 0;
+      touching += n > 0;
+    }
+  };
+  Matrix3d ra[W], rb[W];
+  Vector3d pa[W], pb[W];
+  for (int trial = 0; trial < 400; ++trial) {
+    for (int l = 0; l < W; ++l) {
+      ra[l] = randomRotation(rng), rb[l] = randomRotation(rng);
+      pa[l] = 0.01 * Vector3d(u(rng), u(rng), u(rng));
+      pb[l] = pa[l] + (0.02 + 0.1 * (1 + u(rng)) / 2) * Vector3d(u(rng), u(rng), u(rng)).normalized();
+    }
+    check(ra, rb, pa, pb);
+  }
+  // Face to face along x, gaps from -2e-9 to +2e-9 m (a rotation of the pair
+  // as a whole, so the axes are not exactly the frame's).
+  for (int trial = 0; trial < 50; ++trial) {
+    const Matrix3d q = randomRotation(rng);
+    for (int l = 0; l < W; ++l) {
+      const double gap = 2e-9 * (2.0 * l / (W - 1) - 1.0);
+      ra[l] = rb[l] = q;
+      pa[l] = Vector3d::Zero();
+      pb[l] = q * Vector3d(ha.x() + hb.x() + gap, 0.3 * hb.y() * u(rng), 0.3 * hb.z() * u(rng));
+    }
+    check(ra, rb, pa, pb);
+  }
+  EXPECT_GT(touching, 100);
+  EXPECT_GT(culled, separated / 2) << culled << " culled of " << separated << " separated";
 }
 
 }  // namespace
