@@ -48,6 +48,7 @@ void addPointImplicitOuter(M6& C, const V3& x, const V3& d, const Vec3& n, const
 
 void clearPoint(BlockWorkspace::GroundPoint& gp) {
   gp.touching = Mask(false);
+  gp.lands_stuck = Mask(false);
   gp.sticking = Mask(false);
   gp.must_slide = Mask(false);
   gp.redone = Mask(false);
@@ -60,11 +61,11 @@ void clearPoint(BlockWorkspace::GroundPoint& gp) {
 }
 
 // A vertex the law found free in every lane: no force, and its anchor kept.
-void clearContact(BlockWorkspace::GroundPoint& gp, const V3& anchor) {
+void clearContact(BlockWorkspace::GroundPoint& gp) {
   gp.touching = Mask(false);
   gp.sticking = Mask(false);
   gp.slipping = Mask(false);
-  gp.anchor = anchor;
+  gp.lands_stuck = Mask(false);
   gp.fn = 0.0;
   gp.ft = zero3();
 }
@@ -160,7 +161,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
       gp.vn = vn;
       gp.on_plane = on_plane;
       if (stdx::none_of(touching)) {  // near but free in every lane: what the law below gives then
-        clearContact(gp, w.anchor[slot]);
+        clearContact(gp);
         if constexpr (kImplicit) w.ground_slide[slot] = zero3();
         continue;
       }
@@ -204,7 +205,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
                            select(touching, kImplicit ? onlyWhere(touching, fn) * slide : ft_slide, zero3()));
       gp.touching = touching;
       gp.sticking = sticking;
-      gp.anchor = anchor;
+      gp.lands_stuck = lands_stuck;
       gp.fn = onlyWhere(touching, fn);
       gp.ft = ft;
       if constexpr (kImplicit) w.ground_slide[slot] = slide;
@@ -312,7 +313,8 @@ GroundCorrections finishGroundContacts(const Model& m, BlockWorkspace& w, bool c
       }
       if (!commit) continue;
       // A sliding anchor remembers the friction's direction.
-      const V3 anchor = select(sticks, gp.anchor, gp.on_plane + (1.0 / cp.tangent_stiffness) * ft);
+      const V3 kept = select(gp.lands_stuck, gp.on_plane, w.anchor[slot]);  // as blockGroundContacts took it
+      const V3 anchor = select(sticks, kept, gp.on_plane + (1.0 / cp.tangent_stiffness) * ft);
       w.anchor[slot] = select(gp.touching, anchor, w.anchor[slot]);
       w.ground_mode[slot] = select(sticks, Lanes(kSticking), onlyWhere(gp.touching, Lanes(kSliding)));
       w.ground_force[slot] = fn;

@@ -63,7 +63,8 @@ struct alignas(kApartBytes) BlockWorkspaceT : TreeData<L> {
   // sticking; the last normal force) and this step's contact.
   struct GroundPoint {
     Mask touching, sticking, must_slide;
-    V3 x, on_plane, anchor, ft;  // point in L; projection, anchor as `anchor`; explicit friction
+    V3 x, on_plane, ft;  // point in L; its projection on the ground; explicit friction
+    Mask lands_stuck;    // a sliding vertex that stopped: its anchor is on_plane, not the kept one
     V3 onset;                    // the friction on the cone when its stick broke (blockFinishGroundContacts)
     L fn;                       // explicit normal force
     L n_step;                   // this step's actual normal force, once its friction is redone
