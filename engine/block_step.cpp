@@ -63,6 +63,23 @@ Lanes narrow(const Wide& x) { return x; }
 Wide widen(const Lanes& x) { return x; }
 #endif
 
+// A block's inputs, targets and torques: all a step that does not load the
+// state (Residency) takes from the batch.
+void gatherInputs(const Model& m, const BatchState& s, int block, BlockWorkspace& w) {
+  const int count = s.block(block).count;
+  const Soa::RowsOf<const double> target = s.target.block(block), torque = s.torque.block(block);
+  for (int j = 0; j < m.numJoints(); ++j) {
+    w.target[j] = Soa::load<Lanes>(target.row(j), count);
+    w.torque_input[j] = Soa::load<Lanes>(torque.row(j), count);
+  }
+}
+
+// Float: the ground plane's offset in the frame of each lane's root origin.
+Lanes groundOffset(const Model& m, const LaneOrigin& origin) {
+  const Vec3& n = m.options.ground_normal;
+  return narrow(m.options.ground_offset - (n.x() * origin.e[0] + n.y() * origin.e[1] + n.z() * origin.e[2]));
+}
+
 // Moves a block of the batch into lanes (BatchState::read, Soa::load) and
 // back. The padding lanes of the last block repeat its first lane; they are
 // stepped and thrown away.
@@ -78,8 +95,7 @@ void gather(const Model& m, const BatchState& s, int block, BlockWorkspace& w, L
       origin.e[k] = load.operator()<Wide>(root_p, k);
       w.root_p.e[k] = 0.0;
     }
-    const Vec3& n = m.options.ground_normal;
-    w.ground_offset = narrow(m.options.ground_offset - (n.x() * origin.e[0] + n.y() * origin.e[1] + n.z() * origin.e[2]));
+    w.ground_offset = groundOffset(m, origin);
   }
   // A position from W (float: less the lane's origin, in double).
   const auto position = [&](const Rows& a, int row, int k) {
@@ -92,11 +108,7 @@ void gather(const Model& m, const BatchState& s, int block, BlockWorkspace& w, L
   for (int k = 0; k < 6; ++k) w.momentum.e[k] = load(momentum, k);
   w.momentum_valid = load(s.momentum_valid.block(block), 0) > 0.0;
   for (int k = 0; k < 3; ++k) w.cog_offset.e[k] = load(cog_offset, k);
-  const Rows target = s.target.block(block), torque = s.torque.block(block);
-  for (int j = 0; j < m.numJoints(); ++j) {
-    w.target[j] = load(target, j);
-    w.torque_input[j] = load(torque, j);
-  }
+  gatherInputs(m, s, block, w);
   const Rows anchor = s.anchor.block(block), mode = s.ground_mode.block(block), force = s.ground_force.block(block);
   for (int r = 0; r < m.numGroundPoints(); ++r) {
     for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = position(anchor, 3 * r + k, k);
@@ -115,21 +127,11 @@ void rebase(const Model& m, BlockWorkspace& w, LaneOrigin& origin) {
     origin.e[k] = last.e[k] + widen(w.root_p.e[k]);
     w.root_p.e[k] = 0.0;
   }
-  const Vec3& n = m.options.ground_normal;
-  w.ground_offset = narrow(m.options.ground_offset - (n.x() * origin.e[0] + n.y() * origin.e[1] + n.z() * origin.e[2]));
+  w.ground_offset = groundOffset(m, origin);
   for (int r = 0; r < m.numGroundPoints(); ++r)
     for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = narrow(Wide(last.e[k] + widen(w.anchor[r].e[k])) - origin.e[k]);
 }
 
-// A step that does not load the state (Residency): only its inputs.
-void gatherInputs(const Model& m, const BatchState& s, int block, BlockWorkspace& w) {
-  const int count = s.block(block).count;
-  const Soa::RowsOf<const double> target = s.target.block(block), torque = s.torque.block(block);
-  for (int j = 0; j < m.numJoints(); ++j) {
-    w.target[j] = Soa::load<Lanes>(target.row(j), count);
-    w.torque_input[j] = Soa::load<Lanes>(torque.row(j), count);
-  }
-}
 
 // A masked store: a full block writes its kept lanes in one instruction (an
 // unmasked one when every lane is kept: float lanes then convert in
@@ -207,6 +209,16 @@ void sumForces(const Model& m, BlockWorkspace& w, const ApartVector<V6>& f_other
     w.f_ext[i] = m.options.ground ? f_other[i] + w.f_ground[i] : f_other[i];
 }
 
+// The contact counts as of this load or store (Residency), for a replay.
+void keepCounts(BlockWorkspace& w) {
+  std::copy(std::begin(w.contact_points), std::end(w.contact_points), w.contact_points_stored);
+  w.pass_counts_stored = w.pass_counts;
+}
+void restoreCounts(BlockWorkspace& w) {
+  std::copy(std::begin(w.contact_points_stored), std::end(w.contact_points_stored), w.contact_points);
+  w.pass_counts = w.pass_counts_stored;
+}
+
 }  // namespace
 
 // One step of the block's lanes, all in lockstep (docs/engine.md, "The step").
@@ -217,16 +229,12 @@ bool UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   bool live[kLaneWidth];
   for (int l = 0; l < kLaneWidth; ++l) live[l] = l < count && !s.failed[first + l];
   LaneOrigin origin;
-  const bool load = r.load, store = r.store;
-  if (load) {
+  if (r.load) {
     gather(m, s, block, w, origin);
-    if (r.restore) {
-      std::copy(std::begin(w.contact_points_stored), std::end(w.contact_points_stored), w.contact_points);
-      w.pass_counts = w.pass_counts_stored;
-    } else {
-      std::copy(std::begin(w.contact_points), std::end(w.contact_points), w.contact_points_stored);
-      w.pass_counts_stored = w.pass_counts;
-    }
+    if (r.restore)
+      restoreCounts(w);
+    else
+      keepCounts(w);
   } else {
     if constexpr (kRelativePositions) rebase(m, w, origin);
     gatherInputs(m, s, block, w);
@@ -342,7 +350,7 @@ bool UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
   w.momentum_valid = Mask(floating);
 
   const Mask ok = healthy(m, w);
-  if (!store) {  // a failed lane's last good state is not in the batch: the caller steps again
+  if (!r.store) {  // a failed lane's last good state is not in the batch: the caller steps again
     for (int l = 0; l < kLaneWidth; ++l)
       if (live[l] && !ok[l]) return false;
     for (int l = 0; l < kLaneWidth; ++l)
@@ -361,8 +369,7 @@ bool UBOT_BLOCK_STEP_NS::stepBlock(const Model& m, BatchState& s, int block, lon
     w.contact_points[l] += ground_points[l] + w.contacts[l];
   }
   scatter(m, w, block, keep, origin, s);
-  std::copy(std::begin(w.contact_points), std::end(w.contact_points), w.contact_points_stored);
-  w.pass_counts_stored = w.pass_counts;
+  keepCounts(w);
   return true;
 }
 

@@ -103,8 +103,8 @@ void runBlocks(const Model& m, BatchState& s, long steps, const BlockHook& befor
       if (before) before(first, count, k, t);
       const bool each_step = anyFailed();
       const bool store = each_step || k + 1 == end || (after && (k + 1) % after_every == 0);
-      const bool again =
-          (k > stored && newFailure()) || !stepBlock(m, s, b, s.steps + k, {each_step || k == stored, store});
+      // (each_step: the last step stored, so this one loads.)
+      const bool again = (k > stored && newFailure()) || !stepBlock(m, s, b, s.steps + k, {k == stored, store});
       if (again) {
         for (int l = 0; l < count; ++l) s.failed[first + l] = failed[l], s.failed_step[first + l] = failed_step[l];
         t = t_stored;
