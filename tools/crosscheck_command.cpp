@@ -24,7 +24,7 @@ namespace {
 std::set<int> parseScenarios(const std::string& text) {
   std::set<int> out;
   for (double x : parseNumberList(text, "--scenarios")) {
-    if (x != std::floor(x) || x < 1 || x > 5) throw ubot::InputError("--scenarios: allowed 1, 2, 3, 4, 5 (e.g. 1,3)");
+    if (x != std::floor(x) || x < 1 || x > 6) throw ubot::InputError("--scenarios: allowed 1, 2, 3, 4, 5, 6 (e.g. 1,3)");
     out.insert(static_cast<int>(x));
   }
   return out;
@@ -41,6 +41,9 @@ int runBulletCrosscheck(const CrosscheckOptions& o) {
   };
   observe.gait_progress = [&](int done) {
     if (tty) std::cerr << "\r   scenario 4 or 5: " << done << " / " << o.run.count << " controllers" << std::flush;
+  };
+  observe.spread_progress = [&](int done, int of) {
+    if (tty) std::cerr << "\r   scenario 6: " << done << " / " << of << " columns" << std::flush;
   };
   observe.finished = [&](const validation::CrosscheckReport& r, int scenario) {
     if (scenario >= 4 && tty) std::cerr << "\r" << std::string(50, ' ') << "\r";
@@ -62,7 +65,9 @@ constexpr const char* kCrosscheckFooter =
     "episode for --count random controllers, and each engine against itself at dt/2.\n"
     "5 (only when asked for): when ours and the reference part ways per controller, against each\n"
     "engine parting from itself at dt/2 and with one gene nudged by 1e-9, and what ours was doing then.\n"
-    "With --reference mujoco, scenarios 4 and 5 (MuJoCo as ubot bench --peers runs it).\n"
+    "6 (only when asked for): the reference against itself under other settings of its own\n"
+    "(docs/reference-spread.md), beside its dt/2 and ours, on --count random controllers.\n"
+    "With --reference mujoco, scenarios 4, 5 and 6 (MuJoCo as ubot bench --peers runs it).\n"
     "Exit status 1 when scenario 1 misses its 1e-12 tolerance. Details: docs/validation.md.\n"
     "Example: ubot crosscheck --reference bullet --robot worm-8 --controller wave --count 50 --seed 1";
 

@@ -2,6 +2,9 @@
 // world per robot, with the cross-check's settings (docs/validation.md).
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -44,8 +47,9 @@ class BulletPeer final : public PeerRobot {
 
 }  // namespace
 
-PeerSetup bulletSetup(const ubot::Robot& r) {
-  const peers::BulletSettings settings;
+namespace {
+
+PeerSetup setupWith(const ubot::Robot& r, const peers::BulletSettings& settings) {
   char text[320];
   std::snprintf(text, sizeof text,
                 "the cross-check's settings (docs/validation.md): double precision, %d solver iterations, margin %g "
@@ -54,6 +58,28 @@ PeerSetup bulletSetup(const ubot::Robot& r) {
   const std::string version = std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100);
   // The maker keeps its own copy of the robot: the setup may outlive the caller's.
   return {"bullet", version, text, [r, settings] { return std::make_unique<BulletPeer>(r, settings); }};
+}
+
+PeerVariant variant(std::string name, peers::BulletSettings s) {
+  return {std::move(name), [s](const ubot::Robot& r) { return setupWith(r, s); }};
+}
+
+}  // namespace
+
+PeerSetup bulletSetup(const ubot::Robot& r) { return setupWith(r, peers::BulletSettings{}); }
+
+// Bullet's own defaults for the two settings the cross-check changed for
+// its box cases (docs/validation.md, "Bullet settings"); why: docs/reference-spread.md.
+std::vector<PeerVariant> bulletVariants() {
+  std::vector<PeerVariant> out;
+  peers::BulletSettings s;
+  s.solver_iterations = 10;
+  out.push_back(variant("10 solver iterations", s));
+  s = {};
+  s.plane_iterations = 1;
+  s.plane_threshold = 0;
+  out.push_back(variant("box-plane points as Bullet adds them", s));
+  return out;
 }
 
 EngineResult runBullet(const BenchCase& c) { return runPeerEpisodes(c, bulletSetup(c.robot)); }

@@ -152,7 +152,7 @@ BulletModel::BulletModel(const engine::Model& m, const BulletSettings& s)
   // Bullet's hook for child-shape pairs is a global: installed once, thread-safely.
   static const bool installed = (gCompoundCompoundChildShapePairCallback = childPairAllowed, true);
   (void)installed;
-  b.config.setPlaneConvexMultipointIterations(s.plane_iterations, s.plane_iterations);
+  b.config.setPlaneConvexMultipointIterations(s.plane_iterations, s.plane_threshold);
   b.world.setGravity(toBtVec(m.options.gravity));
   b.world.getSolverInfo().m_numIterations = s.solver_iterations;
 

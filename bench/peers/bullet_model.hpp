@@ -25,6 +25,7 @@ struct BulletSettings {
   double max_coordinate_velocity = 1e3;  // rad/s; default 100
   double max_applied_impulse = 1e6;      // N s; default 1000 (robot) and 100 (joint limits)
   int plane_iterations = 3;              // box-plane contact points per step; default 1 point
+  int plane_threshold = 3;               // ... below this many points in the manifold; default 0
 };
 
 class BulletModel {

@@ -1,6 +1,8 @@
 // MuJoCo's side of `ubot bench --peers`: one mjData per robot on one shared mjModel.
 #include <memory>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "mujoco_model.hpp"
 #include "peer_engines.hpp"
@@ -41,13 +43,37 @@ peers::MujocoSettings withTimeconst(double timeconst) {
   return s;
 }
 
-}  // namespace
-
-PeerSetup mujocoSetup(const ubot::Robot& r, double timeconst) {
-  const peers::MujocoSettings settings = withTimeconst(timeconst);
+PeerSetup setupWith(const ubot::Robot& r, const peers::MujocoSettings& settings) {
   auto model = std::make_shared<const peers::MujocoModel>(r, settings);
   return {"mujoco", peers::mujocoVersion(), peers::describe(settings),
           [model] { return std::make_unique<MujocoPeer>(model); }};
+}
+
+PeerVariant variant(std::string name, peers::MujocoSettings s) {
+  return {std::move(name), [s](const ubot::Robot& r) { return setupWith(r, s); }};
+}
+
+}  // namespace
+
+PeerSetup mujocoSetup(const ubot::Robot& r, double timeconst) { return setupWith(r, withTimeconst(timeconst)); }
+
+// Why these: docs/reference-spread.md.
+std::vector<PeerVariant> mujocoVariants() {
+  std::vector<PeerVariant> out;
+  peers::MujocoSettings s;
+  s.elliptic_cones = true;
+  out.push_back(variant("elliptic cones", s));
+  s.impratio = 10;
+  out.push_back(variant("elliptic cones, impratio 10", s));
+  s = {};
+  s.noslip_iterations = 10;
+  out.push_back(variant("noslip, 10 iterations", s));
+  out.push_back(variant("solref 2 ms", withTimeconst(0.002)));
+  out.push_back(variant("solref 10 ms", withTimeconst(0.01)));
+  s = {};
+  s.rk4 = true;
+  out.push_back(variant("RK4 integrator", s));
+  return out;
 }
 
 EngineResult runMujoco(const BenchCase& c) {

@@ -28,14 +28,25 @@ std::string num(double x) {
 
 }  // namespace
 
-MujocoSettings mujocoDefaults() { return {0.02, 1.0, 0.02, 1.0}; }
+MujocoSettings mujocoDefaults() {
+  MujocoSettings s;
+  s.contact_timeconst = s.limit_timeconst = 0.02;
+  return s;
+}
 
 std::string describe(const MujocoSettings& s) {
-  char buf[320];
+  const MujocoSettings d;
+  std::string changed;  // the settings of a spread variant, said where they differ from the bench's
+  char buf[480];
+  if (s.elliptic_cones) changed += "elliptic cones, ";
+  if (s.impratio != d.impratio) changed += "impratio " + num(s.impratio) + ", ";
+  if (s.noslip_iterations != d.noslip_iterations) changed += std::to_string(s.noslip_iterations) + " noslip iterations, ";
+  if (s.rk4) changed += "RK4, ";
   std::snprintf(buf, sizeof buf,
-                "solref %g %g on contacts, %g %g on joint limits (MuJoCo's default 0.02 1); solimp, Newton solver, "
-                "pyramidal cones, Euler at their defaults; servos: our law into qfrc_applied, actuators off",
-                s.contact_timeconst, s.contact_dampratio, s.limit_timeconst, s.limit_dampratio);
+                "solref %g %g on contacts, %g %g on joint limits (MuJoCo's default 0.02 1); %ssolimp, Newton solver%s "
+                "at their defaults; servos: our law into qfrc_applied, actuators off",
+                s.contact_timeconst, s.contact_dampratio, s.limit_timeconst, s.limit_dampratio, changed.c_str(),
+                changed.empty() ? ", pyramidal cones, Euler" : "");
   return buf;
 }
 
@@ -72,6 +83,10 @@ void applySettings(mjModel* m, const MujocoSettings& s) {
     m->jnt_solref[mjNREF * j] = s.limit_timeconst;
     m->jnt_solref[mjNREF * j + 1] = s.limit_dampratio;
   }
+  m->opt.cone = s.elliptic_cones ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
+  m->opt.impratio = s.impratio;
+  m->opt.noslip_iterations = s.noslip_iterations;
+  m->opt.integrator = s.rk4 ? mjINT_RK4 : mjINT_EULER;
   // The export's affine actuators have no torque-speed envelope; our servo law
   // is applied through qfrc_applied instead.
   m->opt.disableflags |= mjDSBL_ACTUATION;

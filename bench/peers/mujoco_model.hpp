@@ -21,8 +21,14 @@ struct MujocoSettings {
   // floor that MuJoCo itself enforces (2 dt at dt = 1 ms).
   double contact_timeconst = 0.004, contact_dampratio = 1.0;
   double limit_timeconst = 0.004, limit_dampratio = 1.0;
-  // Everything else is MuJoCo's default: solimp (0.9, 0.95, 0.001), Newton
-  // solver (100 iterations, tolerance 1e-8), pyramidal cones, Euler integrator.
+  // The rest at MuJoCo's defaults here; other values only for the spread of
+  // the reference's own settings (docs/reference-spread.md).
+  bool elliptic_cones = false;  // mjCONE_ELLIPTIC instead of pyramidal
+  double impratio = 1;          // friction-to-normal impedance ratio
+  int noslip_iterations = 0;    // MuJoCo's post-solve that removes slip
+  bool rk4 = false;             // mjINT_RK4 instead of Euler
+  // Also MuJoCo's: solimp (0.9, 0.95, 0.001), Newton solver (100 iterations,
+  // tolerance 1e-8).
 };
 // MuJoCo as it loads (solref 0.02 1 everywhere): for the penetration comparison.
 MujocoSettings mujocoDefaults();

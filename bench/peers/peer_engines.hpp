@@ -11,6 +11,13 @@
 
 namespace bench {
 
+// Another setting of a peer that a careful user might as well have chosen:
+// the spread of its own rankings over such settings (docs/reference-spread.md).
+struct PeerVariant {
+  std::string name;                                     // what differs from the bench's settings, e.g. "elliptic cones"
+  std::function<PeerSetup(const ubot::Robot&)> setup;  // its robots
+};
+
 struct PeerEngine {
   std::string name;        // "mujoco", "bullet"
   std::string label;       // for people: "MuJoCo", "Bullet btMultiBody"
@@ -18,6 +25,7 @@ struct PeerEngine {
   std::string how_to_get;  // when not built: the Debian package and what to re-run
   std::function<EngineResult(const BenchCase&)> run;  // empty when not built
   std::function<PeerSetup(const ubot::Robot&)> setup;  // its robots with the bench's settings; empty when not built
+  std::vector<PeerVariant> variants;                    // empty when not built
 };
 
 // Every peer, built or not, in the order the bench runs them.
@@ -32,5 +40,8 @@ EngineResult runBullet(const BenchCase& c);
 // settings. Throws what the peer's model throws.
 PeerSetup mujocoSetup(const ubot::Robot& r, double timeconst = 0.004);
 PeerSetup bulletSetup(const ubot::Robot& r);
+// Each peer's variants, one setting changed from the bench's each.
+std::vector<PeerVariant> mujocoVariants();
+std::vector<PeerVariant> bulletVariants();
 
 }  // namespace bench

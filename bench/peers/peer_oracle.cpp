@@ -89,6 +89,10 @@ std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(const PeerEngine& p
   return std::make_shared<PeerEpisodeEngine>(p.setup(r));
 }
 
+std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(PeerSetup setup) {
+  return std::make_shared<PeerEpisodeEngine>(std::move(setup));
+}
+
 void registerPeerEpisodeEngines() {
   for (const PeerEngine& p : peerEngines()) {
     const std::string name = p.name;

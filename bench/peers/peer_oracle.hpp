@@ -18,6 +18,8 @@ const PeerEngine& builtPeer(const std::string& name, const std::string& option);
 
 // Peer p (built) as the episode engine of robot r.
 std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(const PeerEngine& p, const ubot::Robot& r);
+// ... and robots of any setup of a peer (a variant's, PeerEngine::variants).
+std::shared_ptr<const ubot::EpisodeEngine> peerEpisodeEngine(PeerSetup setup);
 
 // Registers "mujoco" and "bullet" (a peer not built into this ubot still gets
 // its name, and an InputError saying how to get it). Call once at start-up.

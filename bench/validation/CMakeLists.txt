@@ -9,6 +9,8 @@ if(UBOT_HAVE_BULLET)
     crosscheck_contacts.cpp
     crosscheck_gaits.cpp
     divergence.cpp
+    spread.cpp
+    spread_format.cpp
     crosscheck_run.cpp
     crosscheck_format.cpp
   )

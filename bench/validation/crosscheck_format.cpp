@@ -6,6 +6,8 @@
 #include <sstream>
 #include <utility>
 
+#include "spread_format.hpp"
+
 namespace validation {
 
 namespace {
@@ -293,12 +295,13 @@ std::string crosscheckScenarioText(const CrosscheckReport& r, int scenario) {
   if (scenario == 3 && r.simple_contacts) return simpleContactsText(*r.simple_contacts);
   if (scenario == 4 && r.gaits) return gaitText(*r.gaits);
   if (scenario == 5 && r.divergence) return divergenceText(*r.divergence, r.divergence_wall_seconds);
+  if (scenario == 6 && r.spread) return spreadText(*r.spread, r.spread_wall_seconds);
   return "";
 }
 
 std::string crosscheckText(const CrosscheckReport& r) {
   std::string s = crosscheckHeaderText(r);
-  for (int k = 1; k <= 5; ++k) s += crosscheckScenarioText(r, k);
+  for (int k = 1; k <= 6; ++k) s += crosscheckScenarioText(r, k);
   return s;
 }
 
@@ -320,6 +323,7 @@ nlohmann::json crosscheckJson(const CrosscheckReport& r) {
   if (r.simple_contacts) j["simple_contacts"] = simpleContactsJson(*r.simple_contacts);
   if (r.gaits) j["gaits"] = gaitJson(*r.gaits);
   if (r.divergence) j["divergence"] = divergenceJson(*r.divergence);
+  if (r.spread) j["spread"] = spreadJson(*r.spread);
   return j;
 }
 

@@ -19,7 +19,7 @@ struct CrosscheckOptions {
   std::uint64_t seed = 1;           // of the random genes and states
   double dt = -1;                   // s, 0 < dt <= 0.01; < 0: the module file's
   double seconds = -1;              // s, scenario 4's episodes, 0 .. 3600; < 0: the module file's
-  std::set<int> scenarios = {1, 2, 3, 4};  // and 5, the divergence study, when asked for
+  std::set<int> scenarios = {1, 2, 3, 4};  // and 5 (divergence), 6 (the reference's own spread), when asked for
   int worst = 5;                    // scenario 4's worst-agreeing controllers to pick out, >= 0
   std::string module_file;          // "": ubot::defaultModuleFile()
 };

@@ -42,7 +42,7 @@ Setup setUp(const CrosscheckOptions& o) {
   if (o.reference != "bullet" && o.reference != "mujoco")
     throw ubot::InputError("--reference '" + o.reference + "': allowed bullet, mujoco");
   if (o.reference != "bullet" && (o.scenarios.count(1) || o.scenarios.count(2) || o.scenarios.count(3)))
-    throw ubot::InputError("--scenarios: " + o.reference + " runs scenarios 4 and 5; 1-3 are Bullet's (give --scenarios 4)");
+    throw ubot::InputError("--scenarios: " + o.reference + " runs scenarios 4, 5 and 6; 1-3 are Bullet's (give --scenarios 4)");
   ubot::checkControllerFits(s.controller, s.robot);
   return s;
 }
@@ -144,6 +144,13 @@ CrosscheckReport runCrosscheck(const CrosscheckOptions& o, const CrosscheckObser
                                      observe.gait_progress);
     r.divergence_wall_seconds = secondsSince(t0);
     finished(5);
+  }
+  if (o.scenarios.count(6)) {
+    const auto t0 = Clock::now();
+    r.spread = measureSpread(s.robot, s.controller, o.count, o.seed, s.robot.model.options.dt, s.seconds,
+                             s.module.sample_period, o.reference, observe.spread_progress);
+    r.spread_wall_seconds = secondsSince(t0);
+    finished(6);
   }
   return r;
 }

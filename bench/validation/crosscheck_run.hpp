@@ -12,6 +12,7 @@
 #include "free_flight_exact.hpp"
 #include "crosscheck_options.hpp"
 #include "divergence.hpp"
+#include "spread.hpp"
 
 namespace validation {
 
@@ -65,6 +66,8 @@ struct CrosscheckReport {
   std::optional<GaitReport> gaits;
   std::optional<DivergenceResult> divergence;  // scenario 5
   double divergence_wall_seconds = 0;
+  std::optional<SpreadResult> spread;          // scenario 6
+  double spread_wall_seconds = 0;
 
   // 1 when scenario 1 ran and missed its tolerance, else 0.
   int exitStatus() const { return identity && !identity->pass ? 1 : 0; }
@@ -75,6 +78,7 @@ struct CrosscheckObserver {
   std::function<void(const CrosscheckReport&)> started;                // robot, controller, dt set
   std::function<void(const CrosscheckReport&, int scenario)> finished; // that scenario's result set
   std::function<void(int done)> gait_progress;                         // scenario 4's controllers done
+  std::function<void(int done, int of)> spread_progress;               // scenario 6's columns done
 };
 
 CrosscheckReport runCrosscheck(const CrosscheckOptions& o, const CrosscheckObserver& observe = {});

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 
 namespace validation {
@@ -68,6 +69,35 @@ Agreement agreement(const std::vector<double>& a, const std::vector<double>& b) 
   g.median_abs_diff = median(d);
   g.max_abs_diff = *std::max_element(d.begin(), d.end());
   return g;
+}
+
+Interval spearmanDifference(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c,
+                            const std::vector<double>& d, int resamples, std::uint64_t seed) {
+  checkPair(a, b);
+  checkPair(c, d);
+  checkPair(a, c);
+  if (resamples < 1) throw std::invalid_argument("spearmanDifference: resamples >= 1");
+  const std::size_t n = a.size();
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> row(0, n - 1);
+  std::vector<double> ra(n), rb(n), rc(n), rd(n), diffs;
+  diffs.reserve(resamples);
+  for (int s = 0; s < resamples; ++s) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = row(rng);
+      ra[k] = a[i], rb[k] = b[i], rc[k] = c[i], rd[k] = d[i];
+    }
+    const double x = spearman(ra, rb) - spearman(rc, rd);
+    if (std::isfinite(x)) diffs.push_back(x);
+  }
+  if (diffs.empty()) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  std::sort(diffs.begin(), diffs.end());
+  // Percentiles by the nearest rank.
+  auto at = [&](double q) {
+    const double pos = q * static_cast<double>(diffs.size() - 1);
+    return diffs[static_cast<std::size_t>(std::lround(pos))];
+  };
+  return {at(0.025), at(0.975)};
 }
 
 }  // namespace validation

@@ -1,5 +1,6 @@
 #pragma once
 // How well two lists of numbers (one per controller) agree.
+#include <cstdint>
 #include <vector>
 
 namespace validation {
@@ -20,5 +21,16 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b);
 double spearman(const std::vector<double>& a, const std::vector<double>& b);
 std::vector<double> ranks(const std::vector<double>& x);  // 1-based, average ranks for ties
 double median(std::vector<double> x);
+
+// The central 95 % of rho(a, b) - rho(c, d), rho Spearman's, over `resamples`
+// paired bootstrap resamples of the rows (the same rows drawn for all four
+// lists, std::mt19937_64(seed)): whether two agreements on the same
+// controllers differ by more than the controllers drawn. Throws
+// std::invalid_argument unless all four have the same size >= 2.
+struct Interval {
+  double low = 0, high = 0;
+};
+Interval spearmanDifference(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c,
+                            const std::vector<double>& d, int resamples = 10000, std::uint64_t seed = 1);
 
 }  // namespace validation

@@ -1,0 +1,88 @@
+// Scenario 6: the reference's rankings under its own other settings.
+#include "spread.hpp"
+
+#include <memory>
+
+#include "bench/peers/peer_engines.hpp"
+#include "bench/peers/peer_oracle.hpp"
+#include "crosscheck.hpp"
+#include "ubot/episode.hpp"
+
+namespace validation {
+
+namespace {
+
+struct Column {
+  std::vector<double> distance;
+  int failed = 0;
+};
+
+Column columnOf(const std::vector<ubot::EpisodeResult>& episodes) {
+  Column out;
+  for (const ubot::EpisodeResult& e : episodes) {
+    out.distance.push_back(ubot::distance(e.cog));
+    out.failed += e.failed ? 1 : 0;
+  }
+  return out;
+}
+
+}  // namespace
+
+SpreadResult measureSpread(const ubot::Robot& r, const ubot::Controller& c, int count, std::uint64_t seed, double dt,
+                           double seconds, double sample_period, const std::string& reference,
+                           const std::function<void(int, int)>& progress, int resamples) {
+  const bench::PeerEngine& peer = bench::builtPeer(reference, "--reference");
+  const std::size_t G = ubot::geneRanges(c, r).size();
+  const std::vector<double> genes = randomGenes(c, r, count, seed);
+  ubot::Robot full = r, half = r;
+  full.model.options.dt = dt;
+  half.model.options.dt = 0.5 * dt;
+  const ubot::EpisodeSettings es{seconds, sample_period};
+  const int columns = 4 + static_cast<int>(peer.variants.size());
+  int done = 0;
+  auto tell = [&] {
+    if (progress) progress(++done, columns);
+  };
+  auto peerColumn = [&](const ubot::Robot& robot, bench::PeerSetup setup) {
+    return columnOf(bench::peerEpisodeEngine(std::move(setup))->run(robot, c, genes, count, es));
+  };
+
+  SpreadResult out;
+  out.reference = reference;
+  out.dt = dt;
+  out.seconds = seconds;
+  out.resamples = resamples;
+  for (int k = 0; k < count; ++k) out.genes.emplace_back(genes.begin() + k * G, genes.begin() + (k + 1) * G);
+  const Column ref = peerColumn(full, peer.setup(full));
+  tell();
+  out.reference_distance = ref.distance;
+  out.reference_failed = ref.failed;
+  std::vector<std::pair<std::string, Column>> cols;
+  cols.emplace_back(std::string(reference == "mujoco" ? "MuJoCo" : "Bullet") + " dt/2", peerColumn(half, peer.setup(half)));
+  tell();
+  cols.emplace_back("ours", columnOf(ubot::runEpisodes(full, c, genes, count, es)));
+  tell();
+  cols.emplace_back("ours dt/2", columnOf(ubot::runEpisodes(half, c, genes, count, es)));
+  tell();
+  for (const bench::PeerVariant& v : peer.variants) {
+    cols.emplace_back(v.name, peerColumn(full, v.setup(full)));
+    tell();
+  }
+
+  const std::vector<double>& R = ref.distance;
+  const std::vector<double>& R_half = cols[0].second.distance;
+  const std::vector<double>& ours = cols[1].second.distance;
+  for (auto& [name, col] : cols) {
+    SpreadRow row;
+    row.name = name;
+    row.vs_reference = agreement(col.distance, R);
+    row.minus_half = spearmanDifference(col.distance, R, R_half, R, resamples, seed);
+    row.ours_minus = spearmanDifference(ours, R, col.distance, R, resamples, seed);
+    row.failed = col.failed;
+    row.distance = col.distance;  // a copy: R dt/2's and ours are still read by the rows after
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+}  // namespace validation
