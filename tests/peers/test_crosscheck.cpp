@@ -258,7 +258,7 @@ TEST(Crosscheck, RunReportsOnlyTheScenariosAskedFor) {
 
 TEST(Crosscheck, BadOptionsGiveOneLineAndExitCode2) {
   for (const char* args : {"crosscheck --reference ode", "crosscheck --reference mujoco --scenarios 1,4",
-                           "crosscheck --count 1", "crosscheck --scenarios 6", "crosscheck --dt 0"}) {
+                           "crosscheck --count 1", "crosscheck --scenarios 7", "crosscheck --dt 0"}) {
     const cli::Result r = cli::run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;
