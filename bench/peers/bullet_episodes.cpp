@@ -69,7 +69,9 @@ PeerVariant variant(std::string name, peers::BulletSettings s) {
 PeerSetup bulletSetup(const ubot::Robot& r) { return setupWith(r, peers::BulletSettings{}); }
 
 // Bullet's own defaults for the two settings the cross-check changed for
-// its box cases (docs/validation.md, "Bullet settings"); why: docs/reference-spread.md.
+// its box cases (docs/validation.md, "Bullet settings"), and a harder
+// contact error reduction; why: docs/reference-spread.md. (A random solver
+// order, SOLVER_RANDMIZE_ORDER, left a worm-2 gait as it was, to the bit.)
 std::vector<PeerVariant> bulletVariants() {
   std::vector<PeerVariant> out;
   peers::BulletSettings s;
@@ -79,6 +81,9 @@ std::vector<PeerVariant> bulletVariants() {
   s.plane_iterations = 1;
   s.plane_threshold = 0;
   out.push_back(variant("box-plane points as Bullet adds them", s));
+  s = {};
+  s.contact_erp = 0.8;
+  out.push_back(variant("contact ERP 0.8", s));
   return out;
 }
 

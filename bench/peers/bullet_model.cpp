@@ -155,6 +155,7 @@ BulletModel::BulletModel(const engine::Model& m, const BulletSettings& s)
   b.config.setPlaneConvexMultipointIterations(s.plane_iterations, s.plane_threshold);
   b.world.setGravity(toBtVec(m.options.gravity));
   b.world.getSolverInfo().m_numIterations = s.solver_iterations;
+  b.world.getSolverInfo().m_erp2 = s.contact_erp;
 
   std::vector<Vec3> diagonal(nb);
   principal_.resize(nb);

@@ -26,6 +26,9 @@ struct BulletSettings {
   double max_applied_impulse = 1e6;      // N s; default 1000 (robot) and 100 (joint limits)
   int plane_iterations = 3;              // box-plane contact points per step; default 1 point
   int plane_threshold = 3;               // ... below this many points in the manifold; default 0
+  // At Bullet's defaults here; other values only for the spread of Bullet's
+  // own settings (docs/reference-spread.md).
+  double contact_erp = 0.2;              // m_erp2, the contacts' error reduction
 };
 
 class BulletModel {
