@@ -12,6 +12,7 @@ if(UBOT_HAVE_BULLET)
   add_executable(test_spread test_spread.cpp)
   target_link_libraries(test_spread PRIVATE ubot_validation GTest::gtest_main)
   target_compile_definitions(test_spread PRIVATE UBOT_HAVE_MUJOCO=$<BOOL:${UBOT_HAVE_MUJOCO}>)
+  add_dependencies(test_spread ubot)  # the command's test runs it
   list(APPEND UBOT_PEER_TESTS test_spread)
 endif()
 if(UBOT_HAVE_MUJOCO)

@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "../cli_runner.hpp"
 #include "bench/peers/peer_engines.hpp"
 #include "bench/peers/peer_oracle.hpp"
 #include "bench/validation/crosscheck.hpp"
@@ -85,6 +88,19 @@ TEST(Spread, ColumnsAreScenario4sAndEveryVariantChangesTheReference) {
     for (int k = 0; k < 4; ++k) largest = std::max(largest, std::abs(row.distance[k] - s.reference_distance[k]));
     EXPECT_GT(largest, 1e-6) << row.name;
   }
+}
+
+// The command: --scenarios 6 alone, its JSON with a row per column.
+TEST(Spread, CommandPrintsTheColumnsAsJson) {
+  const cli::Result r = cli::run("crosscheck --robot worm-2 --controller wave --count 3 --seconds 1 --scenarios 6 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j.contains("gaits"));
+  const auto& rows = j.at("spread").at("rows");
+  ASSERT_EQ(rows.size(), 3 + bench::builtPeer("bullet", "test").variants.size());
+  EXPECT_EQ(rows[0].at("name"), "Bullet dt/2");
+  for (const auto& row : rows) EXPECT_EQ(row.at("distance").size(), 3u) << row.at("name");
+  EXPECT_EQ(j.at("spread").at("genes").size(), 3u);
 }
 
 #if UBOT_HAVE_MUJOCO
