@@ -84,6 +84,12 @@ std::vector<PeerVariant> bulletVariants() {
   s = {};
   s.contact_erp = 0.8;
   out.push_back(variant("contact ERP 0.8", s));
+  // Ground contacts as compliant as ours (the shipped module file's k and c):
+  // the one variant that changes Bullet's contact law.
+  s = {};
+  s.ground_stiffness = 1e5;
+  s.ground_damping = 2000;
+  out.push_back(variant("compliant ground, 1e5 N/m, 2000 N s/m", s));
   return out;
 }
 

@@ -214,6 +214,7 @@ BulletModel::BulletModel(const engine::Model& m, const BulletSettings& s)
     b.ground->setCollisionShape(b.plane.get());
     b.ground->setFriction(ground_mu);
     b.ground->setRestitution(0);
+    if (s.ground_stiffness > 0) b.ground->setContactStiffnessAndDamping(s.ground_stiffness, s.ground_damping);
     b.world.addCollisionObject(b.ground.get(), btBroadphaseProxy::StaticFilter,
                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
   }

@@ -29,6 +29,9 @@ struct BulletSettings {
   // At Bullet's defaults here; other values only for the spread of Bullet's
   // own settings (docs/reference-spread.md).
   double contact_erp = 0.2;              // m_erp2, the contacts' error reduction
+  // > 0: the ground's contacts compliant, a spring-damper of this stiffness
+  // (N/m) and damping (N s/m) per contact point (setContactStiffnessAndDamping).
+  double ground_stiffness = 0, ground_damping = 0;
 };
 
 class BulletModel {
