@@ -132,7 +132,6 @@ void rebase(const Model& m, BlockWorkspace& w, LaneOrigin& origin) {
     for (int k = 0; k < 3; ++k) w.anchor[r].e[k] = narrow(Wide(last.e[k] + widen(w.anchor[r].e[k])) - origin.e[k]);
 }
 
-
 // A masked store: a full block writes its kept lanes in one instruction (an
 // unmasked one when every lane is kept: float lanes then convert in
 // registers, not element by element); the last, short block lane by lane.

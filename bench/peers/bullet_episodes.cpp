@@ -73,24 +73,12 @@ PeerSetup bulletSetup(const ubot::Robot& r) { return setupWith(r, peers::BulletS
 // contact error reduction; why: docs/reference-spread.md. (A random solver
 // order, SOLVER_RANDMIZE_ORDER, left a worm-2 gait as it was, to the bit.)
 std::vector<PeerVariant> bulletVariants() {
-  std::vector<PeerVariant> out;
-  peers::BulletSettings s;
-  s.solver_iterations = 10;
-  out.push_back(variant("10 solver iterations", s));
-  s = {};
-  s.plane_iterations = 1;
-  s.plane_threshold = 0;
-  out.push_back(variant("box-plane points as Bullet adds them", s));
-  s = {};
-  s.contact_erp = 0.8;
-  out.push_back(variant("contact ERP 0.8", s));
-  // Ground contacts as compliant as ours (the shipped module file's k and c):
-  // the one variant that changes Bullet's contact law.
-  s = {};
-  s.ground_stiffness = 1e5;
-  s.ground_damping = 2000;
-  out.push_back(variant("compliant ground, 1e5 N/m, 2000 N s/m", s));
-  return out;
+  return {variant("10 solver iterations", {.solver_iterations = 10}),
+          variant("box-plane points as Bullet adds them", {.plane_iterations = 1, .plane_threshold = 0}),
+          variant("contact ERP 0.8", {.contact_erp = 0.8}),
+          // Ground contacts as compliant as ours (the shipped module file's
+          // k and c): the one variant that changes Bullet's contact law.
+          variant("compliant ground, 1e5 N/m, 2000 N s/m", {.ground_stiffness = 1e5, .ground_damping = 2000})};
 }
 
 EngineResult runBullet(const BenchCase& c) { return runPeerEpisodes(c, bulletSetup(c.robot)); }

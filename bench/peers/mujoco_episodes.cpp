@@ -59,21 +59,12 @@ PeerSetup mujocoSetup(const ubot::Robot& r, double timeconst) { return setupWith
 
 // Why these: docs/reference-spread.md.
 std::vector<PeerVariant> mujocoVariants() {
-  std::vector<PeerVariant> out;
-  peers::MujocoSettings s;
-  s.elliptic_cones = true;
-  out.push_back(variant("elliptic cones", s));
-  s.impratio = 10;
-  out.push_back(variant("elliptic cones, impratio 10", s));
-  s = {};
-  s.noslip_iterations = 10;
-  out.push_back(variant("noslip, 10 iterations", s));
-  out.push_back(variant("solref 2 ms", withTimeconst(0.002)));
-  out.push_back(variant("solref 10 ms", withTimeconst(0.01)));
-  s = {};
-  s.rk4 = true;
-  out.push_back(variant("RK4 integrator", s));
-  return out;
+  return {variant("elliptic cones", {.elliptic_cones = true}),
+          variant("elliptic cones, impratio 10", {.elliptic_cones = true, .impratio = 10}),
+          variant("noslip, 10 iterations", {.noslip_iterations = 10}),
+          variant("solref 2 ms", withTimeconst(0.002)),
+          variant("solref 10 ms", withTimeconst(0.01)),
+          variant("RK4 integrator", {.rk4 = true})};
 }
 
 EngineResult runMujoco(const BenchCase& c) {

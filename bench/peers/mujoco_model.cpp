@@ -36,17 +36,15 @@ MujocoSettings mujocoDefaults() {
 
 std::string describe(const MujocoSettings& s) {
   const MujocoSettings d;
-  std::string changed;  // the settings of a spread variant, said where they differ from the bench's
+  std::string changed;  // a spread variant's settings, where they differ from the bench's
+  if (s.impratio != d.impratio) changed += ", impratio " + num(s.impratio);
+  if (s.noslip_iterations != d.noslip_iterations) changed += ", " + std::to_string(s.noslip_iterations) + " noslip iterations";
   char buf[480];
-  if (s.elliptic_cones) changed += "elliptic cones, ";
-  if (s.impratio != d.impratio) changed += "impratio " + num(s.impratio) + ", ";
-  if (s.noslip_iterations != d.noslip_iterations) changed += std::to_string(s.noslip_iterations) + " noslip iterations, ";
-  if (s.rk4) changed += "RK4, ";
   std::snprintf(buf, sizeof buf,
-                "solref %g %g on contacts, %g %g on joint limits (MuJoCo's default 0.02 1); %ssolimp, Newton solver%s "
-                "at their defaults; servos: our law into qfrc_applied, actuators off",
-                s.contact_timeconst, s.contact_dampratio, s.limit_timeconst, s.limit_dampratio, changed.c_str(),
-                changed.empty() ? ", pyramidal cones, Euler" : "");
+                "solref %g %g on contacts, %g %g on joint limits (MuJoCo's default 0.02 1); %s cones, %s%s; solimp, "
+                "Newton solver at their defaults; servos: our law into qfrc_applied, actuators off",
+                s.contact_timeconst, s.contact_dampratio, s.limit_timeconst, s.limit_dampratio,
+                s.elliptic_cones ? "elliptic" : "pyramidal", s.rk4 ? "RK4" : "Euler", changed.c_str());
   return buf;
 }
 

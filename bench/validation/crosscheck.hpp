@@ -21,6 +21,11 @@ using peers::BulletSettings;
 // std::mt19937_64 seeded with `seed`; row-major.
 std::vector<double> randomGenes(const ubot::Controller& c, const ubot::Robot& r, int count, std::uint64_t seed);
 
+// The robot stepped at dt (each engine is also run against itself at dt / 2).
+ubot::Robot steppedAt(const ubot::Robot& r, double dt);
+// "Bullet", "MuJoCo": a reference's name as people write it.
+std::string referenceLabel(const std::string& reference);
+
 // 1. Model identity: random root poses, velocities and joint states set in
 // both engines; every builder body's pose, every body's velocity and the COG.
 struct IdentityResult {

@@ -116,12 +116,10 @@ std::string agreementLine(const char* name, const Agreement& a) {
   return buf;
 }
 
-// "Bullet", "MuJoCo": the reference as people write it.
-std::string label(const std::string& reference) { return reference == "mujoco" ? "MuJoCo" : "Bullet"; }
 
 std::string gaitText(const GaitReport& gr) {
   const GaitResult& g = gr.result;
-  const std::string ref = label(g.reference);
+  const std::string ref = referenceLabel(g.reference);
   std::ostringstream txt;
   txt << "\n4. Gaits: behaviour 4 (COG distance after " << g.seconds << " s) of " << gr.count
       << " random controllers\n   " << std::string(28, ' ') << "  pearson  spearman  median |d| (m)  max |d| (m)\n"

@@ -8,15 +8,21 @@
 
 namespace validation {
 
+ubot::Robot steppedAt(const ubot::Robot& r, double dt) {
+  ubot::Robot out = r;
+  out.model.options.dt = dt;
+  return out;
+}
+
+std::string referenceLabel(const std::string& reference) { return reference == "mujoco" ? "MuJoCo" : "Bullet"; }
+
 GaitResult compareGaits(const ubot::Robot& r, const ubot::Controller& c, int count, std::uint64_t seed, double dt,
                         double seconds, double sample_period, const std::string& reference,
                         const std::function<void(int)>& progress) {
   const bench::PeerEngine& peer = bench::builtPeer(reference, "--reference");
   const std::size_t G = ubot::geneRanges(c, r).size();
   const std::vector<double> genes = randomGenes(c, r, count, seed);
-  ubot::Robot full = r, half = r;
-  full.model.options.dt = dt;
-  half.model.options.dt = 0.5 * dt;
+  const ubot::Robot full = steppedAt(r, dt), half = steppedAt(r, 0.5 * dt);
   const ubot::EpisodeSettings es{seconds, sample_period};
   const std::vector<ubot::EpisodeResult> ours = ubot::runEpisodes(full, c, genes, count, es);
   const std::vector<ubot::EpisodeResult> ours_half = ubot::runEpisodes(half, c, genes, count, es);

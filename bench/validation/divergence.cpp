@@ -58,7 +58,7 @@ const char* divergenceEventName(int bit_index) {
 }
 
 std::string divergencePairName(int pair, const std::string& reference) {
-  const std::string ref = reference == "mujoco" ? "MuJoCo" : "Bullet";
+  const std::string ref = referenceLabel(reference);
   switch (pair) {
     case kOursVsReference: return "ours vs " + ref;
     case kOursHalf: return "ours vs ours at dt/2";
@@ -80,8 +80,7 @@ DivergenceResult measureDivergence(const ubot::Robot& r, const ubot::Controller&
     double& p1 = nudged[k * G];
     p1 = p1 + s.nudge <= ranges[0].hi ? p1 + s.nudge : p1 - s.nudge;
   }
-  ubot::Robot half = r;
-  half.model.options.dt = 0.5 * r.model.options.dt;
+  const ubot::Robot half = steppedAt(r, 0.5 * r.model.options.dt);
   const ubot::EpisodeSettings es{seconds, s.sample_period};
 
   DivergenceResult out;

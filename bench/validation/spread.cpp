@@ -34,9 +34,7 @@ SpreadResult measureSpread(const ubot::Robot& r, const ubot::Controller& c, int 
   const bench::PeerEngine& peer = bench::builtPeer(reference, "--reference");
   const std::size_t G = ubot::geneRanges(c, r).size();
   const std::vector<double> genes = randomGenes(c, r, count, seed);
-  ubot::Robot full = r, half = r;
-  full.model.options.dt = dt;
-  half.model.options.dt = 0.5 * dt;
+  const ubot::Robot full = steppedAt(r, dt), half = steppedAt(r, 0.5 * dt);
   const ubot::EpisodeSettings es{seconds, sample_period};
   const int columns = 4 + static_cast<int>(peer.variants.size());
   int done = 0;
@@ -58,7 +56,7 @@ SpreadResult measureSpread(const ubot::Robot& r, const ubot::Controller& c, int 
   out.reference_distance = ref.distance;
   out.reference_failed = ref.failed;
   std::vector<std::pair<std::string, Column>> cols;
-  cols.emplace_back(std::string(reference == "mujoco" ? "MuJoCo" : "Bullet") + " dt/2", peerColumn(half, peer.setup(half)));
+  cols.emplace_back(referenceLabel(reference) + " dt/2", peerColumn(half, peer.setup(half)));
   tell();
   cols.emplace_back("ours", columnOf(ubot::runEpisodes(full, c, genes, count, es)));
   tell();

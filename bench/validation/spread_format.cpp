@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "crosscheck.hpp"
+
 namespace validation {
 
 namespace {
-
-std::string label(const std::string& reference) { return reference == "mujoco" ? "MuJoCo" : "Bullet"; }
 
 nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
@@ -17,7 +17,7 @@ nlohmann::json intervalJson(const Interval& i) { return {num(i.low), num(i.high)
 }  // namespace
 
 std::string spreadText(const SpreadResult& s, double wall_seconds) {
-  const std::string ref = label(s.reference);
+  const std::string ref = referenceLabel(s.reference);
   std::ostringstream txt;
   txt << "\n6. The reference's own spread: behaviour 4 (COG distance after " << s.seconds << " s) of "
       << s.reference_distance.size() << " random controllers, each column against " << ref
