@@ -133,6 +133,33 @@ TEST(ModuleFile, BadFilesNameTheFieldAndTheAllowedValues) {
 // leaves) slides without friction for the step, since mu times a pulling
 // force would speed the slip up. Four random worm-8 wave gaits (seed 7 of
 // docs/agreement.md's stability count) diverged within 1 s without it.
+// world.self_collision = false removes every box pair (for a study of what
+// box-box contacts decide), and nothing else: a worm curled into itself
+// then passes through itself.
+TEST(ModuleFile, WithoutSelfCollisionTheWormHasNoBoxPairsAndCurlsThroughItself) {
+  const ubot::ModuleDescription shipped = ubot::loadModuleDescription(ubot::defaultModuleFile());
+  EXPECT_TRUE(shipped.self_collision);
+  json j = defaultFile();
+  j["world"]["self_collision"] = false;
+  const ubot::ModuleDescription off = ubot::loadModuleDescription(writeTemp(j, "no-self-collision.json"));
+  EXPECT_FALSE(off.self_collision);
+  const ubot::Robot with = ubot::buildWorm(shipped, 8), without = ubot::buildWorm(off, 8);
+  EXPECT_GT(with.model.box_pairs.size(), 0u);
+  EXPECT_TRUE(without.model.box_pairs.empty());
+  EXPECT_EQ(without.model.numBoxes(), with.model.numBoxes());
+  EXPECT_EQ(without.model.numJoints(), with.model.numJoints());
+  // Every J00 driven to +86 deg: eight modules curl into a loop whose ends meet.
+  const std::vector<double> curl{1.5, 0.0, 0.0};
+  const ubot::EpisodeResult a = ubot::runEpisodes(with, ubot::ControllerType::Wave, curl, 1, {3.0, 1.0})[0];
+  const ubot::EpisodeResult b = ubot::runEpisodes(without, ubot::ControllerType::Wave, curl, 1, {3.0, 1.0})[0];
+  ASSERT_FALSE(a.failed);
+  ASSERT_FALSE(b.failed);
+  EXPECT_NE(a.mean_contacts, b.mean_contacts);
+  EXPECT_NE(a.cog.back().x, b.cog.back().x);
+  j["world"]["self_collision"] = "no";
+  expectError(j, "world.self_collision': expected true or false");
+}
+
 TEST(ModuleFile, ImplicitSlidingGaitsThatDivergedWithPullingFrictionRun) {
   json j = defaultFile();
   j["engine"]["sliding_normal"] = "implicit";

@@ -61,6 +61,10 @@ class JsonReader {
     return j_->size();
   }
   bool isNull() const { return j_->is_null(); }
+  bool flag() const {
+    if (!j_->is_boolean()) fail("expected true or false");
+    return j_->get<bool>();
+  }
   static std::string shortText(double x) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", x);

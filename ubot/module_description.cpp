@@ -129,6 +129,7 @@ ModuleDescription parseModuleDescription(const std::string& text, const std::str
   d.episode_seconds = world.at("episode_seconds").within(0, kMaxEpisodeSeconds, "s");
   d.sample_period = world.at("sample_period").within(0, d.episode_seconds, "s (the episode's length)");
   d.rest_height = world.at("rest_height").number();
+  if (world.has("self_collision")) d.self_collision = world.at("self_collision").flag();  // optional
 
   const Reader eng = root.at("engine");
   o.contact.stiffness = eng.at("ground_stiffness").positive();

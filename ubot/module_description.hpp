@@ -40,6 +40,7 @@ struct ModuleDescription {
   std::map<std::string, JointSpec> joints;
   std::map<std::string, FaceSpec> faces;
   std::vector<std::pair<std::string, std::string>> exclude;  // body pairs of one module
+  bool self_collision = true;  // false: no box-box contacts at all (a study of what they decide)
   engine::ServoParams servo;
   engine::Options options;  // gravity, ground, friction, dt, contact and limit settings
   double episode_seconds = 10.0;

@@ -114,6 +114,7 @@ Robot buildRobot(const ModuleDescription& d, const Configuration& c) {
   Robot r;
   r.name = c.name;
   r.model = b.build();
+  if (!d.self_collision) r.model.box_pairs.clear();
   r.modules = n;
   for (const ModuleIds& m : mods) {
     r.j00.push_back(r.model.joint_of_input[m.joint[0]]);
