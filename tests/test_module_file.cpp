@@ -148,10 +148,13 @@ TEST(ModuleFile, WithoutSelfCollisionTheWormHasNoBoxPairsAndCurlsThroughItself) 
   EXPECT_TRUE(without.model.box_pairs.empty());
   EXPECT_EQ(without.model.numBoxes(), with.model.numBoxes());
   EXPECT_EQ(without.model.numJoints(), with.model.numJoints());
-  // Every J00 driven to +86 deg: eight modules curl into a loop whose ends meet.
-  const std::vector<double> curl{1.5, 0.0, 0.0};
-  const ubot::EpisodeResult a = ubot::runEpisodes(with, ubot::ControllerType::Wave, curl, 1, {3.0, 1.0})[0];
-  const ubot::EpisodeResult b = ubot::runEpisodes(without, ubot::ControllerType::Wave, curl, 1, {3.0, 1.0})[0];
+  // Every joint driven to +86 deg: the yaw joints alone would curl eight
+  // modules in the plane through more than a whole turn.
+  const std::vector<double> curl{1.5, 0.0, 0.0, 0.0};
+  const auto run = [&](const ubot::Robot& r) {
+    return ubot::runEpisodes(r, ubot::ControllerType::TwoJointWave, curl, 1, {3.0, 1.0})[0];
+  };
+  const ubot::EpisodeResult a = run(with), b = run(without);
   ASSERT_FALSE(a.failed);
   ASSERT_FALSE(b.failed);
   EXPECT_NE(a.mean_contacts, b.mean_contacts);
