@@ -14,6 +14,7 @@
 #include "arguments.hpp"
 #include "bench/validation/crosscheck_format.hpp"
 #include "bench/validation/crosscheck_run.hpp"
+#include "bench/validation/spread_compare.hpp"
 #endif
 
 namespace tools {
@@ -28,6 +29,16 @@ std::set<int> parseScenarios(const std::string& text) {
     out.insert(static_cast<int>(x));
   }
   return out;
+}
+
+int compareSpreadReports(const CrosscheckOptions& o) {
+  const validation::SpreadComparison c =
+      validation::compareSpreads(validation::readSpreadReport(o.compare[0]), validation::readSpreadReport(o.compare[1]));
+  if (o.json)
+    std::cout << validation::comparisonJson(c).dump(2) << "\n";
+  else
+    std::cout << validation::comparisonText(c, o.compare[0], o.compare[1]);
+  return 0;
 }
 
 // Text goes out scenario by scenario (scenario 4 takes minutes); JSON at the end.
@@ -68,6 +79,9 @@ constexpr const char* kCrosscheckFooter =
     "6 (only when asked for): the reference against itself under other settings of its own\n"
     "(docs/reference-spread.md), beside its dt/2 and ours, on --count random controllers.\n"
     "With --reference mujoco, scenarios 4, 5 and 6 (MuJoCo as ubot bench --peers runs it).\n"
+    "--compare A B: two scenario-6 --json reports of the same controllers (a module file changed, or\n"
+    "the other reference): each column against its own R in both, the gap rho(R dt/2, R) - rho(ours, R),\n"
+    "with paired intervals, and B's columns against A's reference.\n"
     "Exit status 1 when scenario 1 misses its 1e-12 tolerance. Details: docs/validation.md.\n"
     "Example: ubot crosscheck --reference bullet --robot worm-8 --controller wave --count 50 --seed 1";
 
@@ -87,10 +101,13 @@ void addCrosscheckCommand(CLI::App& app, CrosscheckOptions& o) {
   cc->add_option("--worst", o.run.worst, "How many of the worst-agreeing controllers to list")->capture_default_str();
   cc->add_flag("--json", o.json, "Print the report as JSON");
   cc->add_option("--module", o.run.module_file, "Module description file (default: ubot/data/ubot-module.json)");
+  cc->add_option("--compare", o.compare, "Compare two scenario-6 --json reports instead of running (A B)")
+      ->expected(2);
 }
 
 int runCrosscheck(const CrosscheckOptions& o) {
 #ifdef UBOT_HAVE_BULLET
+  if (!o.compare.empty()) return compareSpreadReports(o);
   return runBulletCrosscheck(o);
 #else
   (void)o;

@@ -11,6 +11,7 @@ if(UBOT_HAVE_BULLET)
     divergence.cpp
     spread.cpp
     spread_format.cpp
+    spread_compare.cpp
     crosscheck_run.cpp
     crosscheck_format.cpp
   )

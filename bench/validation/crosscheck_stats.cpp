@@ -76,26 +76,39 @@ Interval spearmanDifference(const std::vector<double>& a, const std::vector<doub
   checkPair(a, b);
   checkPair(c, d);
   checkPair(a, c);
-  if (resamples < 1) throw std::invalid_argument("spearmanDifference: resamples >= 1");
-  const std::size_t n = a.size();
+  return pairedBootstrap(
+      a.size(),
+      [&](const std::vector<std::size_t>& rows) {
+        return spearman(atRows(a, rows), atRows(b, rows)) - spearman(atRows(c, rows), atRows(d, rows));
+      },
+      resamples, seed);
+}
+
+std::vector<double> atRows(const std::vector<double>& x, const std::vector<std::size_t>& rows) {
+  std::vector<double> out(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) out[k] = x.at(rows[k]);
+  return out;
+}
+
+Interval pairedBootstrap(std::size_t n, const RowStatistic& statistic, int resamples, std::uint64_t seed) {
+  if (n < 2) throw std::invalid_argument("pairedBootstrap: n >= 2");
+  if (resamples < 1) throw std::invalid_argument("pairedBootstrap: resamples >= 1");
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<std::size_t> row(0, n - 1);
-  std::vector<double> ra(n), rb(n), rc(n), rd(n), diffs;
-  diffs.reserve(resamples);
+  std::vector<std::size_t> rows(n);
+  std::vector<double> values;
+  values.reserve(resamples);
   for (int s = 0; s < resamples; ++s) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t i = row(rng);
-      ra[k] = a[i], rb[k] = b[i], rc[k] = c[i], rd[k] = d[i];
-    }
-    const double x = spearman(ra, rb) - spearman(rc, rd);
-    if (std::isfinite(x)) diffs.push_back(x);
+    for (std::size_t k = 0; k < n; ++k) rows[k] = row(rng);
+    const double x = statistic(rows);
+    if (std::isfinite(x)) values.push_back(x);
   }
-  if (diffs.empty()) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  std::sort(diffs.begin(), diffs.end());
+  if (values.empty()) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  std::sort(values.begin(), values.end());
   // Percentiles by the nearest rank.
   auto at = [&](double q) {
-    const double pos = q * static_cast<double>(diffs.size() - 1);
-    return diffs[static_cast<std::size_t>(std::lround(pos))];
+    const double pos = q * static_cast<double>(values.size() - 1);
+    return values[static_cast<std::size_t>(std::lround(pos))];
   };
   return {at(0.025), at(0.975)};
 }

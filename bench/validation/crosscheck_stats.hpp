@@ -1,6 +1,7 @@
 #pragma once
 // How well two lists of numbers (one per controller) agree.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace validation {
@@ -32,5 +33,15 @@ struct Interval {
 };
 Interval spearmanDifference(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c,
                             const std::vector<double>& d, int resamples = 10000, std::uint64_t seed = 1);
+
+// The central 95 % of statistic(rows) over `resamples` paired bootstrap
+// resamples of n rows (row indices drawn as spearmanDifference draws them,
+// which is this with rho(a, b) - rho(c, d)); non-finite values left out.
+// Throws std::invalid_argument unless n >= 2 and resamples >= 1.
+using RowStatistic = std::function<double(const std::vector<std::size_t>& rows)>;
+Interval pairedBootstrap(std::size_t n, const RowStatistic& statistic, int resamples = 10000, std::uint64_t seed = 1);
+
+// The lists `x` at the given rows, in order.
+std::vector<double> atRows(const std::vector<double>& x, const std::vector<std::size_t>& rows);
 
 }  // namespace validation

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <random>
 #include <string>
@@ -16,6 +17,7 @@
 #include "bench/peers/peer_oracle.hpp"
 #include "bench/validation/crosscheck.hpp"
 #include "bench/validation/spread.hpp"
+#include "bench/validation/spread_compare.hpp"
 #include "ubot/module_description.hpp"
 #include "ubot/robot.hpp"
 #include "ubot/episode.hpp"
@@ -101,6 +103,80 @@ TEST(Spread, CommandPrintsTheColumnsAsJson) {
   EXPECT_EQ(rows[0].at("name"), "Bullet dt/2");
   for (const auto& row : rows) EXPECT_EQ(row.at("distance").size(), 3u) << row.at("name");
   EXPECT_EQ(j.at("spread").at("genes").size(), 3u);
+}
+
+// Two scenario-6 results of bivariate normals against R = x: in A, R dt/2
+// and ours correlate with x at 0.9 and 0.5; in B at 0.9 and 0.8. The gap
+// G = rho(R dt/2, R) - rho(ours, R) then falls by the known
+// (6/pi)(asin 0.4 - asin 0.25) = 0.275 from A to B, and ours' column rises by it.
+validation::SpreadResult normals(double r_half, double r_ours, std::uint64_t seed, int n) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> z;
+  validation::SpreadResult s;
+  s.reference = "bullet";
+  s.rows.resize(2);
+  s.rows[0].name = "Bullet dt/2";
+  s.rows[1].name = "ours";
+  for (int k = 0; k < n; ++k) {
+    const double x = z(rng);
+    s.genes.push_back({static_cast<double>(k)});
+    s.reference_distance.push_back(x);
+    s.rows[0].distance.push_back(r_half * x + std::sqrt(1 - r_half * r_half) * z(rng));
+    s.rows[1].distance.push_back(r_ours * x + std::sqrt(1 - r_ours * r_ours) * z(rng));
+  }
+  return s;
+}
+
+TEST(SpreadCompare, GapIntervalHoldsTheKnownDifferenceOfBivariateNormals) {
+  const auto rho = [](double r) { return 6 / std::numbers::pi * std::asin(r / 2); };
+  const double known = rho(0.8) - rho(0.5);
+  const validation::SpreadComparison c = validation::compareSpreads(normals(0.9, 0.5, 3, 1500), normals(0.9, 0.8, 4, 1500), 1000);
+  EXPECT_EQ(c.rows, 1500);
+  EXPECT_LT(c.gap_a_minus_b.low, known);
+  EXPECT_GT(c.gap_a_minus_b.high, known);
+  EXPECT_GT(c.gap_a_minus_b.low, 0.2);
+  ASSERT_EQ(c.columns.size(), 2u);
+  EXPECT_EQ(c.columns[1].name, "ours");
+  EXPECT_LT(c.columns[1].a_minus_b.low, -known);
+  EXPECT_GT(c.columns[1].a_minus_b.high, -known);
+  // R dt/2 correlates alike in both: its interval holds 0.
+  EXPECT_LT(c.columns[0].a_minus_b.low, 0.0);
+  EXPECT_GT(c.columns[0].a_minus_b.high, 0.0);
+}
+
+TEST(SpreadCompare, ARunAgainstItsOwnPrefixDiffersByExactlyZeroAndOtherGenesAreAnError) {
+  const validation::SpreadResult a = normals(0.9, 0.5, 3, 50), head = normals(0.9, 0.5, 3, 20);
+  const validation::SpreadComparison c = validation::compareSpreads(a, head, 500);
+  EXPECT_EQ(c.rows, 20);
+  EXPECT_EQ(c.gap_a_minus_b.low, 0.0);
+  EXPECT_EQ(c.gap_a_minus_b.high, 0.0);
+  for (const validation::ColumnComparison& x : c.columns) EXPECT_EQ(x.a, x.b) << x.name;
+  EXPECT_EQ(c.b_against_a[0].second, 1.0);  // B's R against A's R, the same rows
+  validation::SpreadResult other = head;
+  other.genes[7][0] += 1e-12;
+  EXPECT_THROW(validation::compareSpreads(a, other, 500), ubot::InputError);
+}
+
+// The command: two --json reports in, the comparison out; a file that is not
+// a scenario-6 report is an error naming it, exit 2.
+TEST(SpreadCompare, CommandComparesTwoReportsAndRefusesOthers) {
+  const std::string dir = std::string(UBOT_BINARY_DIR) + "/";
+  const std::string a = dir + "spread-a.json", notspread = dir + "spread-not.json";
+  const cli::Result r = cli::run("crosscheck --robot worm-2 --controller wave --count 3 --seconds 1 --scenarios 6 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ofstream(a) << r.out;
+  std::ofstream(notspread) << R"({"gaits": {}})";
+  const cli::Result c = cli::run("crosscheck --compare " + a + " " + a + " --json");
+  ASSERT_EQ(c.code, 0) << c.out;
+  const auto j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j.at("rows"), 3);
+  EXPECT_EQ(j.at("columns").size(), 3 + bench::builtPeer("bullet", "test").variants.size());
+  EXPECT_EQ(j.at("gap").at("a_minus_b_interval"), nlohmann::json::array({0.0, 0.0}));
+  const cli::Result text = cli::run("crosscheck --compare " + a + " " + a);
+  EXPECT_TRUE(cli::contains(text.out, "G = rho(R dt/2, R) - rho(ours, R)")) << text.out;
+  const cli::Result bad = cli::run("crosscheck --compare " + a + " " + notspread);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(cli::contains(bad.out, notspread)) << bad.out;
 }
 
 #if UBOT_HAVE_MUJOCO

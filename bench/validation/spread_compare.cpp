@@ -1,0 +1,159 @@
+#include "spread_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "crosscheck.hpp"
+#include "ubot/json_reader.hpp"
+
+namespace validation {
+
+namespace {
+
+using ubot::InputError;
+using ubot::JsonReader;
+
+std::vector<double> numbers(const JsonReader& r) {
+  if (!r.raw().is_array()) r.fail("expected an array of numbers");
+  std::vector<double> x;
+  for (std::size_t k = 0; k < r.raw().size(); ++k) x.push_back(r[k].number());
+  return x;
+}
+
+// A column's distances, checked to have one per controller.
+std::vector<double> distances(const JsonReader& r, std::size_t count) {
+  std::vector<double> x = numbers(r);
+  if (x.size() != count)
+    r.fail("expected " + std::to_string(count) + " distances (one per controller), got " + std::to_string(x.size()));
+  return x;
+}
+
+std::vector<double> firstRows(const std::vector<double>& x, int n) { return {x.begin(), x.begin() + n}; }
+
+const SpreadRow* findRow(const SpreadResult& s, const std::string& name) {
+  for (const SpreadRow& r : s.rows)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+std::string intervalText(const Interval& i) {
+  char t[64];
+  std::snprintf(t, sizeof t, "[%+.3f, %+.3f]", i.low, i.high);
+  return t;
+}
+
+nlohmann::json finite(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+}  // namespace
+
+SpreadResult readSpreadReport(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the scenario-6 report");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const nlohmann::json doc = ubot::parseCommentedJson(text, path);
+  const JsonReader root(path, doc);
+  if (!root.has("spread")) root.fail("no 'spread': not the --json output of ubot crosscheck --scenarios 6");
+  const JsonReader s = root.at("spread");
+  SpreadResult r;
+  r.reference = s.at("reference").text();
+  r.dt = s.at("dt").positive();
+  r.seconds = s.at("seconds").positive();
+  const JsonReader genes = s.at("genes");
+  if (!genes.raw().is_array() || genes.raw().size() < 2) genes.fail("expected the genes of 2 or more controllers");
+  for (std::size_t k = 0; k < genes.raw().size(); ++k) r.genes.push_back(numbers(genes[k]));
+  r.reference_distance = distances(s.at("reference_distance"), r.genes.size());
+  const JsonReader rows = s.at("rows");
+  if (!rows.raw().is_array() || rows.raw().size() < 2) rows.fail("expected R dt/2 and ours, then the variants");
+  for (std::size_t k = 0; k < rows.raw().size(); ++k) {
+    SpreadRow row;
+    row.name = rows[k].at("name").text();
+    row.distance = distances(rows[k].at("distance"), r.genes.size());
+    r.rows.push_back(row);
+  }
+  if (r.rows[1].name != "ours") rows[1].at("name").fail("expected \"ours\" (scenario 6 writes R dt/2, then ours)");
+  return r;
+}
+
+SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, int resamples, std::uint64_t seed) {
+  const int n = static_cast<int>(std::min(a.genes.size(), b.genes.size()));
+  if (n < 2) throw InputError("--compare: the two reports share fewer than 2 controllers");
+  for (int k = 0; k < n; ++k)
+    if (a.genes[k] != b.genes[k])
+      throw InputError("--compare: controller " + std::to_string(k) +
+                       " has other genes in the two reports (not the same --seed, robot and controller)");
+  SpreadComparison c;
+  c.a_reference = a.reference;
+  c.b_reference = b.reference;
+  c.rows = n;
+  c.resamples = resamples;
+  const std::vector<double> ra = firstRows(a.reference_distance, n), rb = firstRows(b.reference_distance, n);
+  for (const SpreadRow& row : a.rows) {
+    const SpreadRow* other = findRow(b, row.name);
+    if (!other) continue;
+    const std::vector<double> va = firstRows(row.distance, n), vb = firstRows(other->distance, n);
+    c.columns.push_back({row.name, spearman(va, ra), spearman(vb, rb), spearmanDifference(va, ra, vb, rb, resamples, seed)});
+  }
+  const std::vector<double> ha = firstRows(a.rows[0].distance, n), oa = firstRows(a.rows[1].distance, n);
+  const std::vector<double> hb = firstRows(b.rows[0].distance, n), ob = firstRows(b.rows[1].distance, n);
+  c.gap_a = spearman(ha, ra) - spearman(oa, ra);
+  c.gap_b = spearman(hb, rb) - spearman(ob, rb);
+  c.gap_a_minus_b = pairedBootstrap(
+      n,
+      [&](const std::vector<std::size_t>& rows) {
+        const std::vector<double> r1 = atRows(ra, rows), r2 = atRows(rb, rows);
+        return (spearman(atRows(ha, rows), r1) - spearman(atRows(oa, rows), r1)) -
+               (spearman(atRows(hb, rows), r2) - spearman(atRows(ob, rows), r2));
+      },
+      resamples, seed);
+  c.b_against_a.emplace_back(referenceLabel(b.reference) + " as benched", spearman(rb, ra));
+  for (const SpreadRow& row : b.rows) c.b_against_a.emplace_back(row.name, spearman(firstRows(row.distance, n), ra));
+  return c;
+}
+
+std::string comparisonText(const SpreadComparison& c, const std::string& a_file, const std::string& b_file) {
+  const std::string ra = referenceLabel(c.a_reference), rb = referenceLabel(c.b_reference);
+  std::ostringstream t;
+  t << "Scenario 6, two runs on the same " << c.rows << " controllers (95 % intervals: paired bootstrap, "
+    << c.resamples << " resamples)\n  A: " << a_file << " (" << ra << ")\n  B: " << b_file << " (" << rb << ")\n\n";
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "  %-42s %8s %8s  %s\n", "spearman against its own R", "A", "B", "A minus B");
+  t << buf;
+  for (const ColumnComparison& x : c.columns) {
+    std::snprintf(buf, sizeof buf, "  %-42s %8.3f %8.3f  %+.3f %s\n", x.name.c_str(), x.a, x.b, x.a - x.b,
+                  intervalText(x.a_minus_b).c_str());
+    t << buf;
+  }
+  std::snprintf(buf, sizeof buf, "  %-42s %8.3f %8.3f  %+.3f %s\n", "G = rho(R dt/2, R) - rho(ours, R)", c.gap_a,
+                c.gap_b, c.gap_a - c.gap_b, intervalText(c.gap_a_minus_b).c_str());
+  t << buf << "\n  B's columns against A's " << ra << " as benched:\n";
+  for (const auto& [name, rho] : c.b_against_a) {
+    std::snprintf(buf, sizeof buf, "  %-42s %8.3f\n", name.c_str(), rho);
+    t << buf;
+  }
+  return t.str();
+}
+
+nlohmann::json comparisonJson(const SpreadComparison& c) {
+  nlohmann::json columns = nlohmann::json::array(), against = nlohmann::json::array();
+  for (const ColumnComparison& x : c.columns)
+    columns.push_back({{"name", x.name},
+                       {"a", finite(x.a)},
+                       {"b", finite(x.b)},
+                       {"a_minus_b_interval", {finite(x.a_minus_b.low), finite(x.a_minus_b.high)}}});
+  for (const auto& [name, rho] : c.b_against_a) against.push_back({{"name", name}, {"spearman", finite(rho)}});
+  return {{"a_reference", c.a_reference},
+          {"b_reference", c.b_reference},
+          {"rows", c.rows},
+          {"resamples", c.resamples},
+          {"columns", columns},
+          {"gap", {{"a", finite(c.gap_a)},
+                   {"b", finite(c.gap_b)},
+                   {"a_minus_b_interval", {finite(c.gap_a_minus_b.low), finite(c.gap_a_minus_b.high)}}}},
+          {"b_against_a_reference", against}};
+}
+
+}  // namespace validation

@@ -1,0 +1,47 @@
+#pragma once
+// Two runs of scenario 6 on the same controllers, compared (`ubot crosscheck
+// --compare A B`): the same column in another world or engine (a module file
+// changed, another reference), with paired-bootstrap intervals over the
+// controllers both runs share (docs/divergence.md, "Without box–box contacts").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "spread.hpp"
+
+namespace validation {
+
+// A scenario-6 report as `ubot crosscheck --scenarios 6 --json` writes it
+// (its "spread" object). Throws ubot::InputError naming the file and field.
+SpreadResult readSpreadReport(const std::string& path);
+
+struct ColumnComparison {
+  std::string name;
+  double a = 0, b = 0;  // rho(this column, R) in A, in B (each against its own R)
+  Interval a_minus_b;   // paired bootstrap 95 %
+};
+
+struct SpreadComparison {
+  std::string a_reference, b_reference;
+  int rows = 0;  // the controllers compared: the first `rows` of both
+  // Every column named alike in both, R dt/2 and ours first.
+  std::vector<ColumnComparison> columns;
+  // G = rho(R dt/2, R) - rho(ours, R), the gap the goal asks ours to close.
+  double gap_a = 0, gap_b = 0;
+  Interval gap_a_minus_b;
+  // rho(column of B, R of A): B as benched first, then B's columns.
+  std::vector<std::pair<std::string, double>> b_against_a;
+  int resamples = 0;
+};
+
+// Compares the first min(|A|, |B|) controllers; throws ubot::InputError when
+// their genes differ (not the same controllers) or fewer than 2 are shared.
+SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, int resamples = 10000,
+                                std::uint64_t seed = 1);
+
+std::string comparisonText(const SpreadComparison& c, const std::string& a_file, const std::string& b_file);
+nlohmann::json comparisonJson(const SpreadComparison& c);
+
+}  // namespace validation
