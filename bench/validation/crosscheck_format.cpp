@@ -116,7 +116,6 @@ std::string agreementLine(const char* name, const Agreement& a) {
   return buf;
 }
 
-
 std::string gaitText(const GaitReport& gr) {
   const GaitResult& g = gr.result;
   const std::string ref = referenceLabel(g.reference);

@@ -1,13 +1,12 @@
 #include "spread_compare.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "crosscheck.hpp"
+#include "search/file_io.hpp"
+#include "spread_format.hpp"
 #include "ubot/json_reader.hpp"
 
 namespace validation {
@@ -46,15 +45,10 @@ std::string intervalText(const Interval& i) {
   return t;
 }
 
-nlohmann::json finite(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
 }  // namespace
 
 SpreadResult readSpreadReport(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the scenario-6 report");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const nlohmann::json doc = ubot::parseCommentedJson(text, path);
+  const nlohmann::json doc = ubot::parseCommentedJson(ubot::search::readWholeFile(path, "scenario-6 report"), path);
   const JsonReader root(path, doc);
   if (!root.has("spread")) root.fail("no 'spread': not the --json output of ubot crosscheck --scenarios 6");
   const JsonReader s = root.at("spread");
@@ -141,18 +135,16 @@ nlohmann::json comparisonJson(const SpreadComparison& c) {
   nlohmann::json columns = nlohmann::json::array(), against = nlohmann::json::array();
   for (const ColumnComparison& x : c.columns)
     columns.push_back({{"name", x.name},
-                       {"a", finite(x.a)},
-                       {"b", finite(x.b)},
-                       {"a_minus_b_interval", {finite(x.a_minus_b.low), finite(x.a_minus_b.high)}}});
-  for (const auto& [name, rho] : c.b_against_a) against.push_back({{"name", name}, {"spearman", finite(rho)}});
+                       {"a", finiteJson(x.a)},
+                       {"b", finiteJson(x.b)},
+                       {"a_minus_b_interval", intervalJson(x.a_minus_b)}});
+  for (const auto& [name, rho] : c.b_against_a) against.push_back({{"name", name}, {"spearman", finiteJson(rho)}});
   return {{"a_reference", c.a_reference},
           {"b_reference", c.b_reference},
           {"rows", c.rows},
           {"resamples", c.resamples},
           {"columns", columns},
-          {"gap", {{"a", finite(c.gap_a)},
-                   {"b", finite(c.gap_b)},
-                   {"a_minus_b_interval", {finite(c.gap_a_minus_b.low), finite(c.gap_a_minus_b.high)}}}},
+          {"gap", {{"a", finiteJson(c.gap_a)}, {"b", finiteJson(c.gap_b)}, {"a_minus_b_interval", intervalJson(c.gap_a_minus_b)}}},
           {"b_against_a_reference", against}};
 }
 

@@ -8,13 +8,9 @@
 
 namespace validation {
 
-namespace {
+nlohmann::json finiteJson(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
-nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
-nlohmann::json intervalJson(const Interval& i) { return {num(i.low), num(i.high)}; }
-
-}  // namespace
+nlohmann::json intervalJson(const Interval& i) { return {finiteJson(i.low), finiteJson(i.high)}; }
 
 std::string spreadText(const SpreadResult& s, double wall_seconds) {
   const std::string ref = referenceLabel(s.reference);
@@ -44,8 +40,8 @@ nlohmann::json spreadJson(const SpreadResult& s) {
   nlohmann::json rows = nlohmann::json::array();
   for (const SpreadRow& r : s.rows)
     rows.push_back({{"name", r.name},
-                    {"spearman", num(r.vs_reference.spearman)},
-                    {"pearson", num(r.vs_reference.pearson)},
+                    {"spearman", finiteJson(r.vs_reference.spearman)},
+                    {"pearson", finiteJson(r.vs_reference.pearson)},
                     {"minus_half_interval", intervalJson(r.minus_half)},
                     {"ours_minus_interval", intervalJson(r.ours_minus)},
                     {"failed", r.failed},

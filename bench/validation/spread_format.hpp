@@ -12,4 +12,8 @@ namespace validation {
 std::string spreadText(const SpreadResult& s, double wall_seconds);
 nlohmann::json spreadJson(const SpreadResult& s);
 
+// A number as JSON, null where it is not finite; an interval as [low, high].
+nlohmann::json finiteJson(double x);
+nlohmann::json intervalJson(const Interval& i);
+
 }  // namespace validation
