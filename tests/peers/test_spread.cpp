@@ -29,6 +29,26 @@ const ubot::Robot& worm2() {
   return r;
 }
 
+// n rows of bivariate normals: R = x, and R dt/2 and ours correlating with
+// x at r_half and r_ours (drawn x, R dt/2, ours for each row in turn).
+validation::SpreadResult normals(double r_half, double r_ours, std::uint64_t seed, int n) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> z;
+  validation::SpreadResult s;
+  s.reference = "bullet";
+  s.rows.resize(2);
+  s.rows[0].name = "Bullet dt/2";
+  s.rows[1].name = "ours";
+  for (int k = 0; k < n; ++k) {
+    const double x = z(rng);
+    s.genes.push_back({static_cast<double>(k)});
+    s.reference_distance.push_back(x);
+    s.rows[0].distance.push_back(r_half * x + std::sqrt(1 - r_half * r_half) * z(rng));
+    s.rows[1].distance.push_back(r_ours * x + std::sqrt(1 - r_ours * r_ours) * z(rng));
+  }
+  return s;
+}
+
 TEST(SpreadStats, AnAgreementMinusItselfIsExactlyZero) {
   const std::vector<double> a{0.3, 0.1, 0.7, 0.2, 0.9, 0.5}, b{0.2, 0.3, 0.6, 0.1, 0.8, 0.9};
   const validation::Interval i = validation::spearmanDifference(a, b, a, b, 1000, 3);
@@ -42,14 +62,8 @@ TEST(SpreadStats, AnAgreementMinusItselfIsExactlyZero) {
 TEST(SpreadStats, IntervalHoldsTheKnownDifferenceOfTwoBivariateNormals) {
   const int n = 2000;
   const double r1 = 0.8, r2 = 0.4;
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> z;
-  std::vector<double> x(n), y1(n), y2(n);
-  for (int k = 0; k < n; ++k) {
-    x[k] = z(rng);
-    y1[k] = r1 * x[k] + std::sqrt(1 - r1 * r1) * z(rng);
-    y2[k] = r2 * x[k] + std::sqrt(1 - r2 * r2) * z(rng);
-  }
+  const validation::SpreadResult s = normals(r1, r2, 11, n);
+  const std::vector<double>&x = s.reference_distance, &y1 = s.rows[0].distance, &y2 = s.rows[1].distance;
   const auto rho = [](double r) { return 6 / std::numbers::pi * std::asin(r / 2); };
   const double known = rho(r1) - rho(r2);  // 0.402
   const validation::Interval i = validation::spearmanDifference(y1, x, y2, x, 2000, 5);
@@ -109,24 +123,6 @@ TEST(Spread, CommandPrintsTheColumnsAsJson) {
 // and ours correlate with x at 0.9 and 0.5; in B at 0.9 and 0.8. The gap
 // G = rho(R dt/2, R) - rho(ours, R) then falls by the known
 // (6/pi)(asin 0.4 - asin 0.25) = 0.275 from A to B, and ours' column rises by it.
-validation::SpreadResult normals(double r_half, double r_ours, std::uint64_t seed, int n) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> z;
-  validation::SpreadResult s;
-  s.reference = "bullet";
-  s.rows.resize(2);
-  s.rows[0].name = "Bullet dt/2";
-  s.rows[1].name = "ours";
-  for (int k = 0; k < n; ++k) {
-    const double x = z(rng);
-    s.genes.push_back({static_cast<double>(k)});
-    s.reference_distance.push_back(x);
-    s.rows[0].distance.push_back(r_half * x + std::sqrt(1 - r_half * r_half) * z(rng));
-    s.rows[1].distance.push_back(r_ours * x + std::sqrt(1 - r_ours * r_ours) * z(rng));
-  }
-  return s;
-}
-
 TEST(SpreadCompare, GapIntervalHoldsTheKnownDifferenceOfBivariateNormals) {
   const auto rho = [](double r) { return 6 / std::numbers::pi * std::asin(r / 2); };
   const double known = rho(0.8) - rho(0.5);
