@@ -79,9 +79,10 @@ constexpr const char* kCrosscheckFooter =
     "6 (only when asked for): the reference against itself under other settings of its own\n"
     "(docs/reference-spread.md), beside its dt/2 and ours, on --count random controllers.\n"
     "With --reference mujoco, scenarios 4, 5 and 6 (MuJoCo as ubot bench --peers runs it).\n"
-    "--compare A B: two scenario-6 --json reports of the same controllers (a module file changed, or\n"
-    "the other reference): each column against its own R in both, the gap rho(R dt/2, R) - rho(ours, R),\n"
-    "with paired intervals, and B's columns against A's reference.\n"
+    "--compare A B: two scenario-6 (or scenario-4) --json reports of the same controllers (a module file\n"
+    "changed, or the other reference): each column against its own R in both, the gap\n"
+    "rho(R dt/2, R) - rho(ours, R), with paired intervals, the same split by whether ours is the same\n"
+    "to the bit in both, and B's columns against A's reference.\n"
     "Exit status 1 when scenario 1 misses its 1e-12 tolerance. Details: docs/validation.md.\n"
     "Example: ubot crosscheck --reference bullet --robot worm-8 --controller wave --count 50 --seed 1";
 
@@ -100,8 +101,10 @@ void addCrosscheckCommand(CLI::App& app, CrosscheckOptions& o) {
   cc->add_option("--scenarios", o.scenarios, "Which scenarios to run, e.g. 1,3 (default: all that the reference has)");
   cc->add_option("--worst", o.run.worst, "How many of the worst-agreeing controllers to list")->capture_default_str();
   cc->add_flag("--json", o.json, "Print the report as JSON");
+  cc->add_flag("--no-variants{false}", o.run.variants,
+               "Scenario 6 without the reference's variants: R, R dt/2, ours, ours dt/2 and their intervals");
   cc->add_option("--module", o.run.module_file, "Module description file (default: ubot/data/ubot-module.json)");
-  cc->add_option("--compare", o.compare, "Compare two scenario-6 --json reports instead of running (A B)")
+  cc->add_option("--compare", o.compare, "Compare two scenario-6 or scenario-4 --json reports instead of running (A B)")
       ->expected(2);
 }
 

@@ -20,6 +20,7 @@ struct CrosscheckOptions {
   double dt = -1;                   // s, 0 < dt <= 0.01; < 0: the module file's
   double seconds = -1;              // s, scenario 4's episodes, 0 .. 3600; < 0: the module file's
   std::set<int> scenarios = {1, 2, 3, 4};  // and 5 (divergence), 6 (the reference's own spread), when asked for
+  bool variants = true;             // scenario 6 runs the reference's variants; false: R dt/2 and ours only
   int worst = 5;                    // scenario 4's worst-agreeing controllers to pick out, >= 0
   std::string module_file;          // "": ubot::defaultModuleFile()
 };

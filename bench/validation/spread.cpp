@@ -30,13 +30,15 @@ Column columnOf(const std::vector<ubot::EpisodeResult>& episodes) {
 
 SpreadResult measureSpread(const ubot::Robot& r, const ubot::Controller& c, int count, std::uint64_t seed, double dt,
                            double seconds, double sample_period, const std::string& reference,
-                           const std::function<void(int, int)>& progress, int resamples) {
+                           const std::function<void(int, int)>& progress, int resamples, bool variants) {
   const bench::PeerEngine& peer = bench::builtPeer(reference, "--reference");
   const std::size_t G = ubot::geneRanges(c, r).size();
   const std::vector<double> genes = randomGenes(c, r, count, seed);
   const ubot::Robot full = steppedAt(r, dt), half = steppedAt(r, 0.5 * dt);
   const ubot::EpisodeSettings es{seconds, sample_period};
-  const int columns = 4 + static_cast<int>(peer.variants.size());
+  const std::vector<bench::PeerVariant> none;
+  const std::vector<bench::PeerVariant>& chosen = variants ? peer.variants : none;
+  const int columns = 4 + static_cast<int>(chosen.size());
   int done = 0;
   auto tell = [&] {
     if (progress) progress(++done, columns);
@@ -62,7 +64,7 @@ SpreadResult measureSpread(const ubot::Robot& r, const ubot::Controller& c, int 
   tell();
   cols.emplace_back("ours dt/2", columnOf(ubot::runEpisodes(half, c, genes, count, es)));
   tell();
-  for (const bench::PeerVariant& v : peer.variants) {
+  for (const bench::PeerVariant& v : chosen) {
     cols.emplace_back(v.name, peerColumn(full, v.setup(full)));
     tell();
   }

@@ -1,6 +1,7 @@
 #include "spread_compare.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -39,6 +40,24 @@ const SpreadRow* findRow(const SpreadResult& s, const std::string& name) {
   return nullptr;
 }
 
+SpreadComparison::Subset subset(const std::vector<std::size_t>& rows, const std::vector<double>& ra,
+                                const std::vector<double>& ha, const std::vector<double>& oa,
+                                const std::vector<double>& rb, const std::vector<double>& hb,
+                                const std::vector<double>& ob) {
+  SpreadComparison::Subset s;
+  s.rows = static_cast<int>(rows.size());
+  if (s.rows < 2) {
+    s.half_a = s.ours_a = s.half_b = s.ours_b = std::nan("");
+    return s;
+  }
+  const std::vector<double> r1 = atRows(ra, rows), r2 = atRows(rb, rows);
+  s.half_a = spearman(atRows(ha, rows), r1);
+  s.ours_a = spearman(atRows(oa, rows), r1);
+  s.half_b = spearman(atRows(hb, rows), r2);
+  s.ours_b = spearman(atRows(ob, rows), r2);
+  return s;
+}
+
 std::string intervalText(const Interval& i) {
   char t[64];
   std::snprintf(t, sizeof t, "[%+.3f, %+.3f]", i.low, i.high);
@@ -47,10 +66,42 @@ std::string intervalText(const Interval& i) {
 
 }  // namespace
 
+namespace {
+
+// Scenario 4's runs as the three columns scenario 6 starts with: R dt/2, ours,
+// ours dt/2 (the same episodes, the same bits).
+SpreadResult gaitsAsSpread(const JsonReader& root) {
+  const JsonReader g = root.at("gaits");
+  SpreadResult r;
+  r.reference = g.at("reference").text();
+  if (r.reference != "bullet" && r.reference != "mujoco") g.at("reference").fail("expected bullet or mujoco");
+  r.dt = root.at("dt").positive();
+  r.seconds = g.at("seconds").positive();
+  const JsonReader runs = g.at("runs");
+  if (!runs.raw().is_array() || runs.raw().size() < 2) runs.fail("expected the runs of 2 or more controllers");
+  r.rows.resize(3);
+  r.rows[0].name = referenceLabel(r.reference) + " dt/2";
+  r.rows[1].name = "ours";
+  r.rows[2].name = "ours dt/2";
+  for (std::size_t k = 0; k < runs.raw().size(); ++k) {
+    const JsonReader run = runs[k];
+    r.genes.push_back(numbers(run.at("genes")));
+    r.reference_distance.push_back(run.at(r.reference).number());
+    r.rows[0].distance.push_back(run.at(r.reference + "_half").number());
+    r.rows[1].distance.push_back(run.at("ours").number());
+    r.rows[2].distance.push_back(run.at("ours_half").number());
+  }
+  return r;
+}
+
+}  // namespace
+
 SpreadResult readSpreadReport(const std::string& path) {
-  const nlohmann::json doc = ubot::parseCommentedJson(ubot::search::readWholeFile(path, "scenario-6 report"), path);
+  const nlohmann::json doc = ubot::parseCommentedJson(ubot::search::readWholeFile(path, "cross-check report"), path);
   const JsonReader root(path, doc);
-  if (!root.has("spread")) root.fail("no 'spread': not the --json output of ubot crosscheck --scenarios 6");
+  if (!root.has("spread") && root.has("gaits")) return gaitsAsSpread(root);
+  if (!root.has("spread"))
+    root.fail("no 'spread' or 'gaits': not the --json output of ubot crosscheck --scenarios 6 or 4");
   const JsonReader s = root.at("spread");
   SpreadResult r;
   r.reference = s.at("reference").text();
@@ -103,6 +154,10 @@ SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, in
                (spearman(atRows(hb, rows), r2) - spearman(atRows(ob, rows), r2));
       },
       resamples, seed);
+  std::vector<std::size_t> same, other;
+  for (int k = 0; k < n; ++k) (oa[k] == ob[k] ? same : other).push_back(static_cast<std::size_t>(k));
+  c.ours_unchanged = subset(same, ra, ha, oa, rb, hb, ob);
+  c.ours_changed = subset(other, ra, ha, oa, rb, hb, ob);
   c.b_against_a.emplace_back(referenceLabel(b.reference) + " as benched", spearman(rb, ra));
   for (const SpreadRow& row : b.rows) c.b_against_a.emplace_back(row.name, spearman(firstRows(row.distance, n), ra));
   return c;
@@ -111,7 +166,7 @@ SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, in
 std::string comparisonText(const SpreadComparison& c, const std::string& a_file, const std::string& b_file) {
   const std::string ra = referenceLabel(c.a_reference), rb = referenceLabel(c.b_reference);
   std::ostringstream t;
-  t << "Scenario 6, two runs on the same " << c.rows << " controllers (95 % intervals: paired bootstrap, "
+  t << "Two cross-check runs on the same " << c.rows << " controllers (95 % intervals: paired bootstrap, "
     << c.resamples << " resamples)\n  A: " << a_file << " (" << ra << ")\n  B: " << b_file << " (" << rb << ")\n\n";
   char buf[200];
   std::snprintf(buf, sizeof buf, "  %-42s %8s %8s  %s\n", "spearman against its own R", "A", "B", "A minus B");
@@ -123,13 +178,33 @@ std::string comparisonText(const SpreadComparison& c, const std::string& a_file,
   }
   std::snprintf(buf, sizeof buf, "  %-42s %8.3f %8.3f  %+.3f %s\n", "G = rho(R dt/2, R) - rho(ours, R)", c.gap_a,
                 c.gap_b, c.gap_a - c.gap_b, intervalText(c.gap_a_minus_b).c_str());
-  t << buf << "\n  B's columns against A's " << ra << " as benched:\n";
+  t << buf << "\n";
+  for (const auto& [label, x] : {std::pair{"ours the same in A and B", c.ours_unchanged},
+                                 std::pair{"ours not the same", c.ours_changed}}) {
+    std::snprintf(buf, sizeof buf, "  %-42s %8s %8s\n", (std::string(label) + ", " + std::to_string(x.rows) + " rows").c_str(),
+                  "A", "B");
+    t << buf;
+    std::snprintf(buf, sizeof buf, "    %-40s %8.3f %8.3f\n    %-40s %8.3f %8.3f\n", "rho(R dt/2, R)", x.half_a, x.half_b,
+                  "rho(ours, R)", x.ours_a, x.ours_b);
+    t << buf;
+  }
+  t << "\n  B's columns against A's " << ra << " as benched:\n";
   for (const auto& [name, rho] : c.b_against_a) {
     std::snprintf(buf, sizeof buf, "  %-42s %8.3f\n", name.c_str(), rho);
     t << buf;
   }
   return t.str();
 }
+
+namespace {
+
+nlohmann::json subsetJson(const SpreadComparison::Subset& s) {
+  return {{"rows", s.rows},
+          {"half_vs_reference", {{"a", finiteJson(s.half_a)}, {"b", finiteJson(s.half_b)}}},
+          {"ours_vs_reference", {{"a", finiteJson(s.ours_a)}, {"b", finiteJson(s.ours_b)}}}};
+}
+
+}  // namespace
 
 nlohmann::json comparisonJson(const SpreadComparison& c) {
   nlohmann::json columns = nlohmann::json::array(), against = nlohmann::json::array();
@@ -145,6 +220,8 @@ nlohmann::json comparisonJson(const SpreadComparison& c) {
           {"resamples", c.resamples},
           {"columns", columns},
           {"gap", {{"a", finiteJson(c.gap_a)}, {"b", finiteJson(c.gap_b)}, {"a_minus_b_interval", intervalJson(c.gap_a_minus_b)}}},
+          {"ours_unchanged", subsetJson(c.ours_unchanged)},
+          {"ours_changed", subsetJson(c.ours_changed)},
           {"b_against_a_reference", against}};
 }
 

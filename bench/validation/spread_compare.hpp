@@ -1,5 +1,5 @@
 #pragma once
-// Two runs of scenario 6 on the same controllers, compared (`ubot crosscheck
+// Two runs of scenario 6 (or 4) on the same controllers, compared (`ubot crosscheck
 // --compare A B`): the same column in another world or engine (a module file
 // changed, another reference), with paired-bootstrap intervals over the
 // controllers both runs share (docs/divergence.md, "Without box–box contacts").
@@ -14,7 +14,8 @@
 namespace validation {
 
 // A scenario-6 report as `ubot crosscheck --scenarios 6 --json` writes it
-// (its "spread" object). Throws ubot::InputError naming the file and field.
+// (its "spread" object), or a scenario-4 one ("gaits": its columns R dt/2,
+// ours, ours dt/2). Throws ubot::InputError naming the file and field.
 SpreadResult readSpreadReport(const std::string& path);
 
 struct ColumnComparison {
@@ -31,6 +32,15 @@ struct SpreadComparison {
   // G = rho(R dt/2, R) - rho(ours, R), the gap the goal asks ours to close.
   double gap_a = 0, gap_b = 0;
   Interval gap_a_minus_b;
+  // The controllers whose "ours" distance is the same to the bit in A and B
+  // (what changed between the runs never reached them: with box-box
+  // contacts off, the gaits in which no box pair touched) and the others;
+  // rho against R in each run, NaN for a subset of fewer than 2.
+  struct Subset {
+    int rows = 0;
+    double half_a = 0, ours_a = 0, half_b = 0, ours_b = 0;  // rho(R dt/2, R), rho(ours, R)
+  };
+  Subset ours_unchanged, ours_changed;
   // rho(column of B, R of A): B as benched first, then B's columns.
   std::vector<std::pair<std::string, double>> b_against_a;
   int resamples = 0;

@@ -161,7 +161,7 @@ TEST(SpreadCompare, CommandComparesTwoReportsAndRefusesOthers) {
   const cli::Result r = cli::run("crosscheck --robot worm-2 --controller wave --count 3 --seconds 1 --scenarios 6 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   std::ofstream(a) << r.out;
-  std::ofstream(notspread) << R"({"gaits": {}})";
+  std::ofstream(notspread) << R"({"model": {}})";
   const cli::Result c = cli::run("crosscheck --compare " + a + " " + a + " --json");
   ASSERT_EQ(c.code, 0) << c.out;
   const auto j = nlohmann::json::parse(c.out);
@@ -173,6 +173,53 @@ TEST(SpreadCompare, CommandComparesTwoReportsAndRefusesOthers) {
   const cli::Result bad = cli::run("crosscheck --compare " + a + " " + notspread);
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(cli::contains(bad.out, notspread)) << bad.out;
+}
+
+// The split by whether ours is the same in both runs: rows of B whose ours
+// moved go to the second subset, and each subset's rho is that subset's.
+TEST(SpreadCompare, SplitsTheControllersByWhetherOursIsTheSameInBoth) {
+  const validation::SpreadResult a = normals(0.9, 0.5, 3, 200);
+  validation::SpreadResult b = a;
+  for (int k = 0; k < 60; ++k) b.rows[1].distance[3 * k] *= -1.0;  // their order reversed
+  const validation::SpreadComparison c = validation::compareSpreads(a, b, 200);
+  EXPECT_EQ(c.ours_unchanged.rows, 140);
+  EXPECT_EQ(c.ours_changed.rows, 60);
+  std::vector<std::size_t> moved;
+  for (int k = 0; k < 60; ++k) moved.push_back(3 * k);
+  const std::vector<double> R = validation::atRows(a.reference_distance, moved);
+  EXPECT_EQ(c.ours_changed.ours_b, validation::spearman(validation::atRows(b.rows[1].distance, moved), R));
+  EXPECT_EQ(c.ours_changed.half_a, c.ours_changed.half_b);  // R dt/2 untouched
+  EXPECT_NEAR(c.ours_changed.ours_b, -c.ours_changed.ours_a, 1e-12);
+  EXPECT_EQ(c.ours_unchanged.ours_a, c.ours_unchanged.ours_b);
+  const validation::SpreadComparison same = validation::compareSpreads(a, a, 200);
+  EXPECT_EQ(same.ours_changed.rows, 0);
+  EXPECT_TRUE(std::isnan(same.ours_changed.ours_a));
+}
+
+// A scenario-4 report reads as scenario 6's first three columns: against a
+// scenario-6 run of the same controllers (the same episodes, the same bits;
+// --no-variants: those columns alone) every column and the gap agree exactly.
+TEST(SpreadCompare, AScenario4ReportComparesWithScenario6OnesBitForBit) {
+  const std::string dir = std::string(UBOT_BINARY_DIR) + "/";
+  const std::string four = dir + "gaits-4.json", six = dir + "spread-6.json";
+  const std::string common = "crosscheck --robot worm-2 --controller wave --count 4 --seconds 1 --json --scenarios ";
+  const cli::Result r4 = cli::run(common + "4"), r6 = cli::run(common + "6 --no-variants");
+  ASSERT_EQ(r4.code, 0) << r4.out;
+  ASSERT_EQ(r6.code, 0) << r6.out;
+  std::ofstream(four) << r4.out;
+  std::ofstream(six) << r6.out;
+  const validation::SpreadResult g = validation::readSpreadReport(four);
+  ASSERT_EQ(g.rows.size(), 3u);
+  EXPECT_EQ(g.rows[0].name, "Bullet dt/2");
+  const validation::SpreadResult s6 = validation::readSpreadReport(six);
+  ASSERT_EQ(s6.rows.size(), 3u);
+  const validation::SpreadComparison c = validation::compareSpreads(g, s6, 300);
+  EXPECT_EQ(c.rows, 4);
+  ASSERT_EQ(c.columns.size(), 3u);
+  for (const validation::ColumnComparison& x : c.columns) EXPECT_EQ(x.a, x.b) << x.name;
+  EXPECT_EQ(c.gap_a, c.gap_b);
+  EXPECT_EQ(c.ours_unchanged.rows, 4);
+  EXPECT_EQ(c.b_against_a[0].second, 1.0);
 }
 
 #if UBOT_HAVE_MUJOCO
