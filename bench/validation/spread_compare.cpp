@@ -158,6 +158,11 @@ SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, in
   for (int k = 0; k < n; ++k) (oa[k] == ob[k] ? same : other).push_back(static_cast<std::size_t>(k));
   c.ours_unchanged = subset(same, ra, ha, oa, rb, hb, ob);
   c.ours_changed = subset(other, ra, ha, oa, rb, hb, ob);
+  const double half = spearman(ha, ra);
+  c.b_reference_goal = spearman(rb, ra) - half;
+  c.ours_goal = spearman(oa, ra) - half;
+  c.b_reference_goal_interval = spearmanDifference(rb, ra, ha, ra, resamples, seed);
+  c.ours_goal_interval = spearmanDifference(oa, ra, ha, ra, resamples, seed);
   c.b_against_a.emplace_back(referenceLabel(b.reference) + " as benched", spearman(rb, ra));
   for (const SpreadRow& row : b.rows) c.b_against_a.emplace_back(row.name, spearman(firstRows(row.distance, n), ra));
   return c;
@@ -179,20 +184,27 @@ std::string comparisonText(const SpreadComparison& c, const std::string& a_file,
   std::snprintf(buf, sizeof buf, "  %-42s %8.3f %8.3f  %+.3f %s\n", "G = rho(R dt/2, R) - rho(ours, R)", c.gap_a,
                 c.gap_b, c.gap_a - c.gap_b, intervalText(c.gap_a_minus_b).c_str());
   t << buf << "\n";
-  for (const auto& [label, x] : {std::pair{"ours the same in A and B", c.ours_unchanged},
-                                 std::pair{"ours not the same", c.ours_changed}}) {
-    std::snprintf(buf, sizeof buf, "  %-42s %8s %8s\n", (std::string(label) + ", " + std::to_string(x.rows) + " rows").c_str(),
-                  "A", "B");
-    t << buf;
-    std::snprintf(buf, sizeof buf, "    %-40s %8.3f %8.3f\n    %-40s %8.3f %8.3f\n", "rho(R dt/2, R)", x.half_a, x.half_b,
-                  "rho(ours, R)", x.ours_a, x.ours_b);
-    t << buf;
+  if (c.ours_changed.rows == 0) t << "  ours the same to the bit in A and B in every row\n";
+  if (c.ours_unchanged.rows == 0) t << "  ours not the same in A and B in any row\n";
+  if (c.ours_changed.rows > 0 && c.ours_unchanged.rows > 0) {
+    for (const auto& [label, x] : {std::pair{"ours the same in A and B", c.ours_unchanged},
+                                   std::pair{"ours not the same", c.ours_changed}}) {
+      const std::string head = std::string(label) + ", " + std::to_string(x.rows) + " rows";
+      std::snprintf(buf, sizeof buf, "  %-42s %8s %8s\n    %-40s %8.3f %8.3f\n    %-40s %8.3f %8.3f\n", head.c_str(),
+                    "A", "B", "rho(R dt/2, R)", x.half_a, x.half_b, "rho(ours, R)", x.ours_a, x.ours_b);
+      t << buf;
+    }
   }
   t << "\n  B's columns against A's " << ra << " as benched:\n";
   for (const auto& [name, rho] : c.b_against_a) {
     std::snprintf(buf, sizeof buf, "  %-42s %8.3f\n", name.c_str(), rho);
     t << buf;
   }
+  t << "\n  The goal in A's world, rho(X, R) - rho(R dt/2, R), R = A's " << ra << " as benched:\n";
+  std::snprintf(buf, sizeof buf, "  %-42s %+8.3f %s\n  %-42s %+8.3f %s\n", ("X = B's " + rb + " as benched").c_str(),
+                c.b_reference_goal, intervalText(c.b_reference_goal_interval).c_str(), "X = A's ours", c.ours_goal,
+                intervalText(c.ours_goal_interval).c_str());
+  t << buf;
   return t.str();
 }
 
@@ -222,7 +234,10 @@ nlohmann::json comparisonJson(const SpreadComparison& c) {
           {"gap", {{"a", finiteJson(c.gap_a)}, {"b", finiteJson(c.gap_b)}, {"a_minus_b_interval", intervalJson(c.gap_a_minus_b)}}},
           {"ours_unchanged", subsetJson(c.ours_unchanged)},
           {"ours_changed", subsetJson(c.ours_changed)},
-          {"b_against_a_reference", against}};
+          {"b_against_a_reference", against},
+          {"goal_in_a",
+           {{"b_reference", {{"value", finiteJson(c.b_reference_goal)}, {"interval", intervalJson(c.b_reference_goal_interval)}}},
+            {"ours", {{"value", finiteJson(c.ours_goal)}, {"interval", intervalJson(c.ours_goal_interval)}}}}}};
 }
 
 }  // namespace validation

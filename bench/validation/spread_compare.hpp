@@ -41,6 +41,10 @@ struct SpreadComparison {
     double half_a = 0, ours_a = 0, half_b = 0, ours_b = 0;  // rho(R dt/2, R), rho(ours, R)
   };
   Subset ours_unchanged, ours_changed;
+  // The goal asked of ours, asked of B's reference in A's world:
+  // rho(R of B, R of A) - rho(R dt/2 of A, R of A), and of A's ours beside it.
+  double b_reference_goal = 0, ours_goal = 0;
+  Interval b_reference_goal_interval, ours_goal_interval;
   // rho(column of B, R of A): B as benched first, then B's columns.
   std::vector<std::pair<std::string, double>> b_against_a;
   int resamples = 0;

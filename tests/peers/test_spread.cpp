@@ -148,6 +148,12 @@ TEST(SpreadCompare, ARunAgainstItsOwnPrefixDiffersByExactlyZeroAndOtherGenesAreA
   EXPECT_EQ(c.gap_a_minus_b.high, 0.0);
   for (const validation::ColumnComparison& x : c.columns) EXPECT_EQ(x.a, x.b) << x.name;
   EXPECT_EQ(c.b_against_a[0].second, 1.0);  // B's R against A's R, the same rows
+  // B's reference is A's: it meets the goal by 1 - rho(R dt/2, R), ours misses it by G.
+  EXPECT_NEAR(c.b_reference_goal, 1.0 - c.columns[0].a, 1e-15);
+  EXPECT_NEAR(c.ours_goal, -c.gap_a, 1e-15);
+  EXPECT_GT(c.b_reference_goal_interval.low, 0.0);  // rho(R, R) = 1 in every resample
+  EXPECT_LT(c.ours_goal_interval.low, c.ours_goal);
+  EXPECT_GT(c.ours_goal_interval.high, c.ours_goal);
   validation::SpreadResult other = head;
   other.genes[7][0] += 1e-12;
   EXPECT_THROW(validation::compareSpreads(a, other, 500), ubot::InputError);
