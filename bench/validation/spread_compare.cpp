@@ -163,6 +163,7 @@ SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, in
   c.ours_goal = spearman(oa, ra) - half;
   c.b_reference_goal_interval = spearmanDifference(rb, ra, ha, ra, resamples, seed);
   c.ours_goal_interval = spearmanDifference(oa, ra, ha, ra, resamples, seed);
+  c.ours_minus_b_reference = spearmanDifference(oa, ra, rb, ra, resamples, seed);
   c.b_against_a.emplace_back(referenceLabel(b.reference) + " as benched", spearman(rb, ra));
   for (const SpreadRow& row : b.rows) c.b_against_a.emplace_back(row.name, spearman(firstRows(row.distance, n), ra));
   return c;
@@ -173,7 +174,7 @@ std::string comparisonText(const SpreadComparison& c, const std::string& a_file,
   std::ostringstream t;
   t << "Two cross-check runs on the same " << c.rows << " controllers (95 % intervals: paired bootstrap, "
     << c.resamples << " resamples)\n  A: " << a_file << " (" << ra << ")\n  B: " << b_file << " (" << rb << ")\n\n";
-  char buf[200];
+  char buf[400];
   std::snprintf(buf, sizeof buf, "  %-42s %8s %8s  %s\n", "spearman against its own R", "A", "B", "A minus B");
   t << buf;
   for (const ColumnComparison& x : c.columns) {
@@ -201,9 +202,11 @@ std::string comparisonText(const SpreadComparison& c, const std::string& a_file,
     t << buf;
   }
   t << "\n  The goal in A's world, rho(X, R) - rho(R dt/2, R), R = A's " << ra << " as benched:\n";
-  std::snprintf(buf, sizeof buf, "  %-42s %+8.3f %s\n  %-42s %+8.3f %s\n", ("X = B's " + rb + " as benched").c_str(),
-                c.b_reference_goal, intervalText(c.b_reference_goal_interval).c_str(), "X = A's ours", c.ours_goal,
-                intervalText(c.ours_goal_interval).c_str());
+  std::snprintf(buf, sizeof buf, "  %-42s %+8.3f %s\n  %-42s %+8.3f %s\n  %-42s %+8.3f %s\n",
+                ("X = B's " + rb + " as benched").c_str(), c.b_reference_goal,
+                intervalText(c.b_reference_goal_interval).c_str(), "X = A's ours", c.ours_goal,
+                intervalText(c.ours_goal_interval).c_str(), "ours minus B's reference", c.ours_goal - c.b_reference_goal,
+                intervalText(c.ours_minus_b_reference).c_str());
   t << buf;
   return t.str();
 }
@@ -237,7 +240,9 @@ nlohmann::json comparisonJson(const SpreadComparison& c) {
           {"b_against_a_reference", against},
           {"goal_in_a",
            {{"b_reference", {{"value", finiteJson(c.b_reference_goal)}, {"interval", intervalJson(c.b_reference_goal_interval)}}},
-            {"ours", {{"value", finiteJson(c.ours_goal)}, {"interval", intervalJson(c.ours_goal_interval)}}}}}};
+            {"ours", {{"value", finiteJson(c.ours_goal)}, {"interval", intervalJson(c.ours_goal_interval)}}},
+            {"ours_minus_b_reference",
+             {{"value", finiteJson(c.ours_goal - c.b_reference_goal)}, {"interval", intervalJson(c.ours_minus_b_reference)}}}}}};
 }
 
 }  // namespace validation

@@ -45,6 +45,7 @@ struct SpreadComparison {
   // rho(R of B, R of A) - rho(R dt/2 of A, R of A), and of A's ours beside it.
   double b_reference_goal = 0, ours_goal = 0;
   Interval b_reference_goal_interval, ours_goal_interval;
+  Interval ours_minus_b_reference;  // rho(ours of A, R_A) - rho(R_B, R_A): their difference
   // rho(column of B, R of A): B as benched first, then B's columns.
   std::vector<std::pair<std::string, double>> b_against_a;
   int resamples = 0;

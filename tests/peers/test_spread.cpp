@@ -154,6 +154,7 @@ TEST(SpreadCompare, ARunAgainstItsOwnPrefixDiffersByExactlyZeroAndOtherGenesAreA
   EXPECT_GT(c.b_reference_goal_interval.low, 0.0);  // rho(R, R) = 1 in every resample
   EXPECT_LT(c.ours_goal_interval.low, c.ours_goal);
   EXPECT_GT(c.ours_goal_interval.high, c.ours_goal);
+  EXPECT_LT(c.ours_minus_b_reference.high, 0.0);  // rho(ours, R) against rho(R, R) = 1
   validation::SpreadResult other = head;
   other.genes[7][0] += 1e-12;
   EXPECT_THROW(validation::compareSpreads(a, other, 500), ubot::InputError);
