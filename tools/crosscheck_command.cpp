@@ -82,7 +82,7 @@ constexpr const char* kCrosscheckFooter =
     "--compare A B: two scenario-6 (or scenario-4) --json reports of the same controllers (a module file\n"
     "changed, or the other reference): each column against its own R in both, the gap\n"
     "rho(R dt/2, R) - rho(ours, R), with paired intervals, the same split by whether ours is the same\n"
-    "to the bit in both, and B's columns against A's reference.\n"
+    "to the bit in both, B's columns against A's reference, and the goal asked of B's reference there.\n"
     "Exit status 1 when scenario 1 misses its 1e-12 tolerance. Details: docs/validation.md.\n"
     "Example: ubot crosscheck --reference bullet --robot worm-8 --controller wave --count 50 --seed 1";
 

@@ -148,8 +148,8 @@ CrosscheckReport runCrosscheck(const CrosscheckOptions& o, const CrosscheckObser
   if (o.scenarios.count(6)) {
     const auto t0 = Clock::now();
     r.spread = measureSpread(s.robot, s.controller, o.count, o.seed, s.robot.model.options.dt, s.seconds,
-                             s.module.sample_period, o.reference, observe.spread_progress, 10000,
-                             o.variants);
+                             s.module.sample_period, o.reference, observe.spread_progress,
+                             kSpreadResamples, o.variants);
     r.spread_wall_seconds = secondsSince(t0);
     finished(6);
   }

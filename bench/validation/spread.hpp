@@ -35,12 +35,14 @@ struct SpreadResult {
   int resamples = 0;
 };
 
+constexpr int kSpreadResamples = 10000;  // the bootstrap's, unless told otherwise
+
 // `progress`, if set, hears how many of the columns are done (of 4 + variants).
 // Without `variants` only R, R dt/2, ours and ours dt/2 run: the goal's gap
 // at scenario 4's cost, with scenario 6's intervals.
 SpreadResult measureSpread(const ubot::Robot& r, const ubot::Controller& c, int count, std::uint64_t seed, double dt,
                            double seconds, double sample_period, const std::string& reference,
-                           const std::function<void(int done, int of)>& progress = {}, int resamples = 10000,
+                           const std::function<void(int done, int of)>& progress = {}, int resamples = kSpreadResamples,
                            bool variants = true);
 
 }  // namespace validation

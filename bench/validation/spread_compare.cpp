@@ -64,10 +64,6 @@ std::string intervalText(const Interval& i) {
   return t;
 }
 
-}  // namespace
-
-namespace {
-
 // Scenario 4's runs as the three columns scenario 6 starts with: R dt/2, ours,
 // ours dt/2 (the same episodes, the same bits).
 SpreadResult gaitsAsSpread(const JsonReader& root) {
@@ -144,7 +140,8 @@ SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, in
   }
   const std::vector<double> ha = firstRows(a.rows[0].distance, n), oa = firstRows(a.rows[1].distance, n);
   const std::vector<double> hb = firstRows(b.rows[0].distance, n), ob = firstRows(b.rows[1].distance, n);
-  c.gap_a = spearman(ha, ra) - spearman(oa, ra);
+  const double half_a = spearman(ha, ra), ours_a = spearman(oa, ra);
+  c.gap_a = half_a - ours_a;
   c.gap_b = spearman(hb, rb) - spearman(ob, rb);
   c.gap_a_minus_b = pairedBootstrap(
       n,
@@ -158,9 +155,8 @@ SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, in
   for (int k = 0; k < n; ++k) (oa[k] == ob[k] ? same : other).push_back(static_cast<std::size_t>(k));
   c.ours_unchanged = subset(same, ra, ha, oa, rb, hb, ob);
   c.ours_changed = subset(other, ra, ha, oa, rb, hb, ob);
-  const double half = spearman(ha, ra);
-  c.b_reference_goal = spearman(rb, ra) - half;
-  c.ours_goal = spearman(oa, ra) - half;
+  c.b_reference_goal = spearman(rb, ra) - half_a;
+  c.ours_goal = -c.gap_a;
   c.b_reference_goal_interval = spearmanDifference(rb, ra, ha, ra, resamples, seed);
   c.ours_goal_interval = spearmanDifference(oa, ra, ha, ra, resamples, seed);
   c.ours_minus_b_reference = spearmanDifference(oa, ra, rb, ra, resamples, seed);

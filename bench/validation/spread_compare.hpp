@@ -53,7 +53,7 @@ struct SpreadComparison {
 
 // Compares the first min(|A|, |B|) controllers; throws ubot::InputError when
 // their genes differ (not the same controllers) or fewer than 2 are shared.
-SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, int resamples = 10000,
+SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, int resamples = kSpreadResamples,
                                 std::uint64_t seed = 1);
 
 std::string comparisonText(const SpreadComparison& c, const std::string& a_file, const std::string& b_file);
