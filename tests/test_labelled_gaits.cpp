@@ -32,13 +32,14 @@ std::vector<Labelled> classifyLabelledSet() {
   std::ifstream in(std::string(UBOT_TEST_DATA_DIR) + "/labelled-gaits.json");
   const nlohmann::json set = nlohmann::json::parse(in);
   // The person labelled the gaits of the plain root step, the old slip
-  // onset and no landing switch (engine/model.hpp): re-simulated with
-  // it, they are the gaits that were labelled (a chaotic gait is another
-  // gait after any change of bits).
+  // onset, no landing switch (engine/model.hpp) and the ground damper of
+  // 2,000 N s/m: re-simulated with them, they are the gaits that were
+  // labelled (a chaotic gait is another gait after any change of bits).
   ModuleDescription d = loadModuleDescription(defaultModuleFile());
   d.options.com_follows_momentum = false;
   d.options.slip_onset_breaking_force = false;
   d.options.landing_by_new_velocity = false;
+  d.options.contact.damping = 2000.0;
   std::map<std::pair<std::string, std::string>, std::vector<const nlohmann::json*>> groups;
   for (const nlohmann::json& g : set.at("gaits")) groups[{g.at("robot"), g.at("controller")}].push_back(&g);
   std::vector<Labelled> out;
