@@ -83,6 +83,7 @@ constexpr const char* kCrosscheckFooter =
     "changed, or the other reference): each column against its own R in both, the gap\n"
     "rho(R dt/2, R) - rho(ours, R), with paired intervals, the same split by whether ours is the same\n"
     "to the bit in both, B's columns against A's reference, and the goal asked of B's reference there.\n"
+    "--rescore R: the report R's controllers and reference columns, ours re-run with --module and --dt.\n"
     "Exit status 1 when scenario 1 misses its 1e-12 tolerance. Details: docs/validation.md.\n"
     "Example: ubot crosscheck --reference bullet --robot worm-8 --controller wave --count 50 --seed 1";
 
@@ -104,8 +105,18 @@ void addCrosscheckCommand(CLI::App& app, CrosscheckOptions& o) {
   cc->add_flag("--no-variants{false}", o.run.variants,
                "Scenario 6 without the reference's variants: R, R dt/2, ours, ours dt/2 and their intervals");
   cc->add_option("--module", o.run.module_file, "Module description file (default: ubot/data/ubot-module.json)");
-  cc->add_option("--compare", o.compare, "Compare two scenario-6 or scenario-4 --json reports instead of running (A B)")
-      ->expected(2);
+  CLI::Option* compare =
+      cc->add_option("--compare", o.compare, "Compare two scenario-6 or scenario-4 --json reports instead of running (A B)")
+          ->expected(2);
+  CLI::Option* rescore = cc->add_option(
+      "--rescore", o.run.rescore,
+      "A scenario-6 or scenario-4 --json report: re-run ours and ours dt/2 on its controllers with --module and "
+      "--dt (default: the report's step), its reference's columns kept; prints scenario 6 (--json: a report "
+      "for --compare)");
+  rescore->excludes(compare);
+  for (const char* name : {"--reference", "--robot", "--controller", "--count", "--seed", "--seconds", "--scenarios",
+                           "--worst", "--no-variants"})
+    rescore->excludes(cc->get_option(name));
 }
 
 int runCrosscheck(const CrosscheckOptions& o) {

@@ -23,6 +23,9 @@ struct CrosscheckOptions {
   bool variants = true;             // scenario 6 runs the reference's variants; false: R dt/2 and ours only
   int worst = 5;                    // scenario 4's worst-agreeing controllers to pick out, >= 0
   std::string module_file;          // "": ubot::defaultModuleFile()
+  // A scenario-6 or scenario-4 --json report: instead of a run, ours and ours
+  // dt/2 re-run on its controllers (module_file, dt), its reference kept.
+  std::string rescore;
 };
 
 }  // namespace validation

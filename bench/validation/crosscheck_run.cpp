@@ -6,6 +6,7 @@
 
 #include "bench/bench_case.hpp"
 #include "ubot/catalogue.hpp"
+#include "spread_compare.hpp"
 #include "ubot/module_description.hpp"
 
 namespace validation {
@@ -108,9 +109,40 @@ GaitReport gaits(const Setup& s, const CrosscheckOptions& o, const std::function
   return out;
 }
 
+// --rescore: the stored report's robot, controller, seed and episode; ours
+// under o's module file and step (the report's step unless --dt).
+CrosscheckReport rescore(const CrosscheckOptions& given, const CrosscheckObserver& observe) {
+  const SpreadResult stored = readSpreadReport(given.rescore);
+  const ReportOrigin origin = readReportOrigin(given.rescore);
+  CrosscheckOptions o = given;
+  o.robot = origin.robot;
+  o.controller = origin.controller;
+  o.seed = origin.seed;
+  o.reference = stored.reference;
+  o.scenarios = {6};
+  o.count = static_cast<int>(stored.genes.size());
+  o.seconds = stored.seconds;
+  if (o.dt < 0) o.dt = stored.dt;
+  const Setup s = setUp(o);
+  CrosscheckReport r;
+  r.robot = s.robot.name;
+  r.controller = ubot::controllerName(s.controller);
+  r.seed = o.seed;
+  r.dt = stored.dt;
+  r.reference = o.reference;
+  if (observe.started) observe.started(r);
+  const auto t0 = Clock::now();
+  r.spread = rescoreSpread(stored, s.robot, s.controller, s.module.sample_period, o.seed);
+  r.spread->ours_module = s.module.file;
+  r.spread_wall_seconds = secondsSince(t0);
+  if (observe.finished) observe.finished(r, 6);
+  return r;
+}
+
 }  // namespace
 
 CrosscheckReport runCrosscheck(const CrosscheckOptions& o, const CrosscheckObserver& observe) {
+  if (!o.rescore.empty()) return rescore(o, observe);
   const Setup s = setUp(o);
   CrosscheckReport r;
   r.robot = s.robot.name;

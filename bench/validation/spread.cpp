@@ -69,20 +69,57 @@ SpreadResult measureSpread(const ubot::Robot& r, const ubot::Controller& c, int 
     tell();
   }
 
-  const std::vector<double>& R = ref.distance;
-  const std::vector<double>& R_half = cols[0].second.distance;
-  const std::vector<double>& ours = cols[1].second.distance;
   for (auto& [name, col] : cols) {
     SpreadRow row;
     row.name = name;
-    row.vs_reference = agreement(col.distance, R);
-    row.minus_half = spearmanDifference(col.distance, R, R_half, R, resamples, seed);
-    row.ours_minus = spearmanDifference(ours, R, col.distance, R, resamples, seed);
     row.failed = col.failed;
-    row.distance = col.distance;  // a copy: R dt/2's and ours are still read by the rows after
+    row.distance = std::move(col.distance);
     out.rows.push_back(std::move(row));
   }
+  scoreSpread(out, seed);
   return out;
+}
+
+void scoreSpread(SpreadResult& s, std::uint64_t seed) {
+  const std::vector<double>& R = s.reference_distance;
+  const std::vector<double>& R_half = s.rows.at(0).distance;
+  const std::vector<double>& ours = s.rows.at(1).distance;
+  for (SpreadRow& row : s.rows) {
+    row.vs_reference = agreement(row.distance, R);
+    row.minus_half = spearmanDifference(row.distance, R, R_half, R, s.resamples, seed);
+    row.ours_minus = spearmanDifference(ours, R, row.distance, R, s.resamples, seed);
+  }
+}
+
+SpreadResult rescoreSpread(SpreadResult report, const ubot::Robot& r, const ubot::Controller& c, double sample_period,
+                           std::uint64_t seed) {
+  const int count = static_cast<int>(report.genes.size());
+  std::vector<double> genes;
+  for (const std::vector<double>& g : report.genes) {
+    if (g.size() != ubot::geneRanges(c, r).size())
+      throw ubot::InputError("--rescore: the report's controllers have " + std::to_string(g.size()) +
+                             " genes; " + ubot::controllerName(c) + " on " + r.name + " has " +
+                             std::to_string(ubot::geneRanges(c, r).size()));
+    genes.insert(genes.end(), g.begin(), g.end());
+  }
+  const double dt = r.model.options.dt;
+  const ubot::EpisodeSettings es{report.seconds, sample_period};
+  auto oursRow = [&](const std::string& name, const ubot::Robot& robot) {
+    for (SpreadRow& row : report.rows)
+      if (row.name == name) {
+        const Column col = columnOf(ubot::runEpisodes(robot, c, genes, count, es));
+        row.distance = col.distance;
+        row.failed = col.failed;
+        return;
+      }
+    throw ubot::InputError("--rescore: the report has no \"" + name + "\" column");
+  };
+  oursRow("ours", steppedAt(r, dt));
+  oursRow("ours dt/2", steppedAt(r, 0.5 * dt));
+  report.ours_dt = dt == report.dt ? 0.0 : dt;
+  if (report.resamples <= 0) report.resamples = kSpreadResamples;
+  scoreSpread(report, seed);
+  return report;
 }
 
 }  // namespace validation

@@ -33,6 +33,10 @@ struct SpreadResult {
   int reference_failed = 0;
   std::vector<SpreadRow> rows;             // R dt/2, ours, ours dt/2, then each variant of R
   int resamples = 0;
+  // A rescored report (rescoreSpread): ours' step and module file, where
+  // ours ran otherwise than R; 0 and "" for a report as measured.
+  double ours_dt = 0;
+  std::string ours_module;
 };
 
 constexpr int kSpreadResamples = 10000;  // the bootstrap's, unless told otherwise
@@ -44,5 +48,16 @@ SpreadResult measureSpread(const ubot::Robot& r, const ubot::Controller& c, int 
                            double seconds, double sample_period, const std::string& reference,
                            const std::function<void(int done, int of)>& progress = {}, int resamples = kSpreadResamples,
                            bool variants = true);
+
+// Each row's agreement and intervals from the distances: against R as
+// benched, against R dt/2 (rows[0]) and against ours (rows[1]).
+void scoreSpread(SpreadResult& s, std::uint64_t seed);
+
+// A stored report (readSpreadReport) with ours and ours dt/2 run again on its
+// controllers in `r` (its module file and step; dt/2 of that step), every
+// column of the reference kept as stored, every row scored again. With the
+// robot the report was made with, the report comes back as it was.
+SpreadResult rescoreSpread(SpreadResult report, const ubot::Robot& r, const ubot::Controller& c, double sample_period,
+                           std::uint64_t seed);
 
 }  // namespace validation

@@ -107,16 +107,32 @@ SpreadResult readSpreadReport(const std::string& path) {
   if (!genes.raw().is_array() || genes.raw().size() < 2) genes.fail("expected the genes of 2 or more controllers");
   for (std::size_t k = 0; k < genes.raw().size(); ++k) r.genes.push_back(numbers(genes[k]));
   r.reference_distance = distances(s.at("reference_distance"), r.genes.size());
+  // Optional: what a rescored report (rescoreSpread) keeps of the reference's columns.
+  if (s.has("reference_failed")) r.reference_failed = s.at("reference_failed").integer(0, 1 << 30);
+  if (s.has("resamples")) r.resamples = s.at("resamples").integer(1, 1 << 30);
   const JsonReader rows = s.at("rows");
   if (!rows.raw().is_array() || rows.raw().size() < 2) rows.fail("expected R dt/2 and ours, then the variants");
   for (std::size_t k = 0; k < rows.raw().size(); ++k) {
     SpreadRow row;
     row.name = rows[k].at("name").text();
     row.distance = distances(rows[k].at("distance"), r.genes.size());
+    if (rows[k].has("failed")) row.failed = rows[k].at("failed").integer(0, 1 << 30);
     r.rows.push_back(row);
   }
   if (r.rows[1].name != "ours") rows[1].at("name").fail("expected \"ours\" (scenario 6 writes R dt/2, then ours)");
   return r;
+}
+
+ReportOrigin readReportOrigin(const std::string& path) {
+  const nlohmann::json doc = ubot::parseCommentedJson(ubot::search::readWholeFile(path, "cross-check report"), path);
+  const JsonReader root(path, doc);
+  ReportOrigin o;
+  o.robot = root.at("robot").text();
+  o.controller = root.at("controller").text();
+  const double seed = root.at("seed").number();
+  if (!(seed >= 0 && seed == std::floor(seed) && seed < 1.8e19)) root.at("seed").fail("expected a whole number >= 0");
+  o.seed = static_cast<std::uint64_t>(seed);
+  return o;
 }
 
 SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, int resamples, std::uint64_t seed) {

@@ -18,6 +18,13 @@ namespace validation {
 // ours, ours dt/2). Throws ubot::InputError naming the file and field.
 SpreadResult readSpreadReport(const std::string& path);
 
+// Which run made a report: its robot, controller and seed (the bootstrap's too).
+struct ReportOrigin {
+  std::string robot, controller;
+  std::uint64_t seed = 1;
+};
+ReportOrigin readReportOrigin(const std::string& path);
+
 struct ColumnComparison {
   std::string name;
   double a = 0, b = 0;  // rho(this column, R) in A, in B (each against its own R)

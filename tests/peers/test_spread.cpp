@@ -229,6 +229,60 @@ TEST(SpreadCompare, AScenario4ReportComparesWithScenario6OnesBitForBit) {
   EXPECT_EQ(c.b_against_a[0].second, 1.0);
 }
 
+// --rescore: a stored report with ours re-run. With the report's own module
+// file it gives the report back; at half its step ours is the stored ours
+// dt/2 to the bit; with another module file ours is that module's episodes
+// (ubot::runEpisodes on its own), the reference's columns untouched.
+TEST(SpreadRescore, GivesTheReportBackAndOursUnderAnotherModuleOrStep) {
+  const std::string dir = std::string(UBOT_BINARY_DIR) + "/";
+  const std::string report = dir + "rescore-a.json", module = dir + "rescore-module.json";
+  const cli::Result r = cli::run("crosscheck --robot worm-2 --controller wave --count 4 --seconds 1 --scenarios 6 "
+                                 "--no-variants --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ofstream(report) << r.out;
+  const nlohmann::json a = nlohmann::json::parse(r.out).at("spread");
+  auto rescored = [&](const std::string& options) {
+    const cli::Result x = cli::run("crosscheck --rescore " + report + " --json " + options);
+    EXPECT_EQ(x.code, 0) << x.out;
+    return nlohmann::json::parse(x.out).at("spread");
+  };
+  auto column = [](const nlohmann::json& s, const std::string& name) {
+    for (const auto& row : s.at("rows"))
+      if (row.at("name") == name) return row.at("distance").get<std::vector<double>>();
+    ADD_FAILURE() << "no column " << name;
+    return std::vector<double>();
+  };
+
+  nlohmann::json same = rescored("");
+  EXPECT_EQ(same.at("ours_rescored").at("dt"), a.at("dt"));
+  same.erase("ours_rescored");
+  EXPECT_EQ(same, a);
+
+  const nlohmann::json half = rescored("--dt " + std::to_string(0.5 * a.at("dt").get<double>()));
+  EXPECT_EQ(column(half, "ours"), column(a, "ours dt/2"));
+  EXPECT_EQ(half.at("reference_distance"), a.at("reference_distance"));
+
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(ubot::defaultModuleFile()), nullptr, true, true);
+  m["engine"]["ground_damping"] = 3 * m["engine"]["ground_damping"].get<double>();
+  std::ofstream(module) << m.dump();
+  const nlohmann::json other = rescored("--module " + module);
+  EXPECT_EQ(other.at("reference_distance"), a.at("reference_distance"));
+  EXPECT_EQ(column(other, "Bullet dt/2"), column(a, "Bullet dt/2"));
+  const ubot::ModuleDescription d = ubot::loadModuleDescription(module);
+  const ubot::Robot w = ubot::buildWorm(d, 2);
+  std::vector<double> genes;
+  for (const auto& g : a.at("genes"))
+    for (double x : g) genes.push_back(x);
+  std::vector<double> want;
+  for (const ubot::EpisodeResult& e : ubot::runEpisodes(w, ubot::ControllerType::Wave, genes, 4, {1.0, d.sample_period}))
+    want.push_back(ubot::distance(e.cog));
+  EXPECT_EQ(column(other, "ours"), want);
+  EXPECT_NE(column(other, "ours"), column(a, "ours"));
+
+  EXPECT_EQ(cli::run("crosscheck --rescore " + report + " --count 5").code, 2);
+  EXPECT_EQ(cli::run("crosscheck --rescore " + report + " --compare " + report + " " + report).code, 2);
+}
+
 #if UBOT_HAVE_MUJOCO
 // Each MuJoCo variant says what it changed and moves a 1-s worm-2 gait.
 TEST(Spread, EveryMujocoVariantIsAppliedAndSaysSo) {
