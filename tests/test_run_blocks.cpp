@@ -5,6 +5,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -60,65 +61,79 @@ TEST(RunBlocks, EachBlockSeesItsStepsInOrderWithTheBitsOfStepByStep) {
   }
 
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-  BatchState s(m, kLanes);
-  ASSERT_EQ(s.blocks(), 3);
-  for (int l = 0; l < kLanes; ++l) s.set(m, l, r.rest);
-  std::vector<std::vector<Call>> before(3), after(3);
-  for (auto& v : before) v.reserve(steps);
-  for (auto& v : after) v.reserve(steps);
-  std::atomic<long> block2_steps{0};
-  const engine::BlockHook on_before = [&](int first, int count, long k, double t) {
-    const int b = s.blockOfLane(first);
-    // Block 0's first step holds its thread until the other thread has
-    // stepped block 2 (it steps 1 and 2 by turns): one of them is then
-    // waiting when block 0's thread is free again, and moves to it. (At
-    // most 2 s, for a pool of one thread.)
-    if (b == 0 && k == 0 && s.steps == 0)
-      for (int i = 0; i < 2000 && block2_steps.load() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    before[b].push_back({k, t, std::this_thread::get_id()});
-    setTargets(r, s, first, count, t);
-  };
-  const engine::BlockHook on_after = [&](int first, int, long k, double t) {
-    const int b = s.blockOfLane(first);
-    after[b].push_back({k, t, std::this_thread::get_id()});
-    if (b == 2) ++block2_steps;
-  };
-  // In two calls: the second goes on from the first's time and step count.
-  runBlocks(m, s, steps / 2, on_before, on_after);
-  EXPECT_EQ(s.steps, steps / 2);
-  runBlocks(m, s, steps - steps / 2, on_before, on_after);
-  EXPECT_EQ(s.steps, steps);
-  EXPECT_EQ(s.time, ref.time);
+  // One run of the batch through runBlocks: every block's calls and bits
+  // checked; returns how many blocks were stepped on more than one thread
+  // and how many threads took part.
+  auto attempt = [&]() -> std::pair<int, std::size_t> {
+    BatchState s(m, kLanes);
+    EXPECT_EQ(s.blocks(), 3);
+    if (s.blocks() != 3) return {0, 0};
+    for (int l = 0; l < kLanes; ++l) s.set(m, l, r.rest);
+    std::vector<std::vector<Call>> before(3), after(3);
+    for (auto& v : before) v.reserve(steps);
+    for (auto& v : after) v.reserve(steps);
+    std::atomic<long> block2_steps{0};
+    const engine::BlockHook on_before = [&](int first, int count, long k, double t) {
+      const int b = s.blockOfLane(first);
+      // Block 0's first step holds its thread until the other thread has
+      // stepped block 2 (it steps 1 and 2 by turns): one of them is then
+      // waiting when block 0's thread is free again, and moves to it. (At
+      // most 2 s, for a pool of one thread.)
+      if (b == 0 && k == 0 && s.steps == 0)
+        for (int i = 0; i < 2000 && block2_steps.load() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      before[b].push_back({k, t, std::this_thread::get_id()});
+      setTargets(r, s, first, count, t);
+    };
+    const engine::BlockHook on_after = [&](int first, int, long k, double t) {
+      const int b = s.blockOfLane(first);
+      after[b].push_back({k, t, std::this_thread::get_id()});
+      if (b == 2) ++block2_steps;
+    };
+    // In two calls: the second goes on from the first's time and step count.
+    runBlocks(m, s, steps / 2, on_before, on_after);
+    EXPECT_EQ(s.steps, steps / 2);
+    runBlocks(m, s, steps - steps / 2, on_before, on_after);
+    EXPECT_EQ(s.steps, steps);
+    EXPECT_EQ(s.time, ref.time);
 
-  std::set<std::thread::id> threads;
-  int moved = 0;
-  for (int b = 0; b < 3; ++b) {
-    ASSERT_EQ(before[b].size(), static_cast<std::size_t>(steps)) << "block " << b;
-    ASSERT_EQ(after[b].size(), static_cast<std::size_t>(steps)) << "block " << b;
-    double t = 0;  // the batch time as step() accumulates it
-    std::set<std::thread::id> mine;
-    for (long i = 0; i < steps; ++i) {
-      const long k = i % (steps / 2);  // k restarts at each call
-      EXPECT_EQ(before[b][i].k, k) << "block " << b << ", step " << i;
-      EXPECT_EQ(before[b][i].t, t) << "block " << b << ", step " << i;
-      t += m.options.dt;
-      EXPECT_EQ(after[b][i].k, k) << "block " << b << ", step " << i;
-      EXPECT_EQ(after[b][i].t, t) << "block " << b << ", step " << i;
-      mine.insert(before[b][i].thread);
-      threads.insert(before[b][i].thread);
+    std::set<std::thread::id> threads;
+    int moved = 0;
+    for (int b = 0; b < 3; ++b) {
+      EXPECT_EQ(before[b].size(), static_cast<std::size_t>(steps)) << "block " << b;
+      EXPECT_EQ(after[b].size(), static_cast<std::size_t>(steps)) << "block " << b;
+      if (before[b].size() != static_cast<std::size_t>(steps) || after[b].size() != before[b].size()) return {0, 0};
+      double t = 0;  // the batch time as step() accumulates it
+      std::set<std::thread::id> mine;
+      for (long i = 0; i < steps; ++i) {
+        const long k = i % (steps / 2);  // k restarts at each call
+        EXPECT_EQ(before[b][i].k, k) << "block " << b << ", step " << i;
+        EXPECT_EQ(before[b][i].t, t) << "block " << b << ", step " << i;
+        t += m.options.dt;
+        EXPECT_EQ(after[b][i].k, k) << "block " << b << ", step " << i;
+        EXPECT_EQ(after[b][i].t, t) << "block " << b << ", step " << i;
+        mine.insert(before[b][i].thread);
+        threads.insert(before[b][i].thread);
+      }
+      moved += mine.size() > 1 ? 1 : 0;
     }
-    moved += mine.size() > 1 ? 1 : 0;
-  }
-  // Two threads took part (the pool has 2 once a machine has 2 cores), so
-  // some block was stepped on both.
+    const std::vector<double> a = finalState(m, s), b = finalState(m, ref);
+    EXPECT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), std::min(a.size(), b.size()) * sizeof(double)), 0);
+    for (int l = 0; l < kLanes; ++l) EXPECT_EQ(s.contactPoints(l), ref.contactPoints(l)) << "lane " << l;
+    return {moved, threads.size()};
+  };
+  // Two threads take part (the pool has 2 once a machine has 2 cores), so
+  // some block is stepped on both. Which one moves is the scheduler's: on a
+  // loaded machine a run can keep every block on one thread, so up to five
+  // runs, each checked in full, must show one move.
   if (tbb::this_task_arena::max_concurrency() >= 2) {
-    EXPECT_EQ(threads.size(), 2u);
-    EXPECT_GE(moved, 1);
+    std::pair<int, std::size_t> seen{0, 0};
+    for (int k = 0; k < 5 && seen.first == 0; ++k) seen = attempt();
+    EXPECT_EQ(seen.second, 2u);
+    EXPECT_GE(seen.first, 1);
+  } else {
+    attempt();
   }
-  const std::vector<double> a = finalState(m, s), b = finalState(m, ref);
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
-  for (int l = 0; l < kLanes; ++l) EXPECT_EQ(s.contactPoints(l), ref.contactPoints(l)) << "lane " << l;
 }
 
 // Blocks kept in their workspaces between the steps whose state a hook
