@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "bench/bench_case.hpp"
-#include "ubot/catalogue.hpp"
 #include "spread_compare.hpp"
+#include "ubot/catalogue.hpp"
 #include "ubot/module_description.hpp"
 
 namespace validation {
@@ -112,8 +112,8 @@ GaitReport gaits(const Setup& s, const CrosscheckOptions& o, const std::function
 // --rescore: the stored report's robot, controller, seed and episode; ours
 // under o's module file and step (the report's step unless --dt).
 CrosscheckReport rescore(const CrosscheckOptions& given, const CrosscheckObserver& observe) {
-  const SpreadResult stored = readSpreadReport(given.rescore);
-  const ReportOrigin origin = readReportOrigin(given.rescore);
+  ReportOrigin origin;
+  const SpreadResult stored = readSpreadReport(given.rescore, &origin);
   CrosscheckOptions o = given;
   o.robot = origin.robot;
   o.controller = origin.controller;

@@ -94,12 +94,12 @@ void scoreSpread(SpreadResult& s, std::uint64_t seed) {
 SpreadResult rescoreSpread(SpreadResult report, const ubot::Robot& r, const ubot::Controller& c, double sample_period,
                            std::uint64_t seed) {
   const int count = static_cast<int>(report.genes.size());
+  const std::size_t G = ubot::geneRanges(c, r).size();
   std::vector<double> genes;
   for (const std::vector<double>& g : report.genes) {
-    if (g.size() != ubot::geneRanges(c, r).size())
-      throw ubot::InputError("--rescore: the report's controllers have " + std::to_string(g.size()) +
-                             " genes; " + ubot::controllerName(c) + " on " + r.name + " has " +
-                             std::to_string(ubot::geneRanges(c, r).size()));
+    if (g.size() != G)
+      throw ubot::InputError("--rescore: the report's controllers have " + std::to_string(g.size()) + " genes; " +
+                             ubot::controllerName(c) + " on " + r.name + " has " + std::to_string(G));
     genes.insert(genes.end(), g.begin(), g.end());
   }
   const double dt = r.model.options.dt;
@@ -116,7 +116,7 @@ SpreadResult rescoreSpread(SpreadResult report, const ubot::Robot& r, const ubot
   };
   oursRow("ours", steppedAt(r, dt));
   oursRow("ours dt/2", steppedAt(r, 0.5 * dt));
-  report.ours_dt = dt == report.dt ? 0.0 : dt;
+  report.ours_dt = dt;
   if (report.resamples <= 0) report.resamples = kSpreadResamples;
   scoreSpread(report, seed);
   return report;

@@ -33,8 +33,8 @@ struct SpreadResult {
   int reference_failed = 0;
   std::vector<SpreadRow> rows;             // R dt/2, ours, ours dt/2, then each variant of R
   int resamples = 0;
-  // A rescored report (rescoreSpread): ours' step and module file, where
-  // ours ran otherwise than R; 0 and "" for a report as measured.
+  // A rescored report (rescoreSpread): ours' step and module file; 0 and ""
+  // for a report as measured (ours at dt, the run's module file).
   double ours_dt = 0;
   std::string ours_module;
 };

@@ -64,6 +64,16 @@ std::string intervalText(const Interval& i) {
   return t;
 }
 
+ReportOrigin reportOrigin(const JsonReader& root) {
+  ReportOrigin o;
+  o.robot = root.at("robot").text();
+  o.controller = root.at("controller").text();
+  const double seed = root.at("seed").number();
+  if (!(seed >= 0 && seed == std::floor(seed) && seed < 1.8e19)) root.at("seed").fail("expected a whole number >= 0");
+  o.seed = static_cast<std::uint64_t>(seed);
+  return o;
+}
+
 // Scenario 4's runs as the three columns scenario 6 starts with: R dt/2, ours,
 // ours dt/2 (the same episodes, the same bits).
 SpreadResult gaitsAsSpread(const JsonReader& root) {
@@ -92,12 +102,13 @@ SpreadResult gaitsAsSpread(const JsonReader& root) {
 
 }  // namespace
 
-SpreadResult readSpreadReport(const std::string& path) {
+SpreadResult readSpreadReport(const std::string& path, ReportOrigin* origin) {
   const nlohmann::json doc = ubot::parseCommentedJson(ubot::search::readWholeFile(path, "cross-check report"), path);
   const JsonReader root(path, doc);
-  if (!root.has("spread") && root.has("gaits")) return gaitsAsSpread(root);
-  if (!root.has("spread"))
+  if (!root.has("spread") && !root.has("gaits"))
     root.fail("no 'spread' or 'gaits': not the --json output of ubot crosscheck --scenarios 6 or 4");
+  if (origin) *origin = reportOrigin(root);
+  if (!root.has("spread")) return gaitsAsSpread(root);
   const JsonReader s = root.at("spread");
   SpreadResult r;
   r.reference = s.at("reference").text();
@@ -121,18 +132,6 @@ SpreadResult readSpreadReport(const std::string& path) {
   }
   if (r.rows[1].name != "ours") rows[1].at("name").fail("expected \"ours\" (scenario 6 writes R dt/2, then ours)");
   return r;
-}
-
-ReportOrigin readReportOrigin(const std::string& path) {
-  const nlohmann::json doc = ubot::parseCommentedJson(ubot::search::readWholeFile(path, "cross-check report"), path);
-  const JsonReader root(path, doc);
-  ReportOrigin o;
-  o.robot = root.at("robot").text();
-  o.controller = root.at("controller").text();
-  const double seed = root.at("seed").number();
-  if (!(seed >= 0 && seed == std::floor(seed) && seed < 1.8e19)) root.at("seed").fail("expected a whole number >= 0");
-  o.seed = static_cast<std::uint64_t>(seed);
-  return o;
 }
 
 SpreadComparison compareSpreads(const SpreadResult& a, const SpreadResult& b, int resamples, std::uint64_t seed) {

@@ -16,14 +16,13 @@ namespace validation {
 // A scenario-6 report as `ubot crosscheck --scenarios 6 --json` writes it
 // (its "spread" object), or a scenario-4 one ("gaits": its columns R dt/2,
 // ours, ours dt/2). Throws ubot::InputError naming the file and field.
-SpreadResult readSpreadReport(const std::string& path);
-
-// Which run made a report: its robot, controller and seed (the bootstrap's too).
+// With `origin`, also which run made it: its robot, controller and seed
+// (the bootstrap's too).
 struct ReportOrigin {
   std::string robot, controller;
   std::uint64_t seed = 1;
 };
-ReportOrigin readReportOrigin(const std::string& path);
+SpreadResult readSpreadReport(const std::string& path, ReportOrigin* origin = nullptr);
 
 struct ColumnComparison {
   std::string name;

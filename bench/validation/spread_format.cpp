@@ -19,7 +19,7 @@ std::string spreadText(const SpreadResult& s, double wall_seconds) {
       << s.reference_distance.size() << " random controllers, each column against " << ref
       << " as benched\n   (95 % intervals: paired bootstrap, " << s.resamples << " resamples)\n";
   if (!s.ours_module.empty())
-    txt << "   ours and ours dt/2 re-run at dt = " << (s.ours_dt > 0 ? s.ours_dt : s.dt) << " s with " << s.ours_module
+    txt << "   ours and ours dt/2 re-run at dt = " << s.ours_dt << " s with " << s.ours_module
         << "; " << ref << "'s columns as stored\n";
   char buf[240];
   std::snprintf(buf, sizeof buf, "   %-30s %8s  %-26s %-26s %s\n", "column", "spearman",
@@ -52,7 +52,7 @@ nlohmann::json spreadJson(const SpreadResult& s) {
   nlohmann::json j = {{"reference", s.reference}, {"dt", s.dt},       {"seconds", s.seconds},
                       {"resamples", s.resamples}, {"genes", s.genes}, {"reference_distance", s.reference_distance},
                       {"reference_failed", s.reference_failed},       {"rows", rows}};
-  if (!s.ours_module.empty()) j["ours_rescored"] = {{"module", s.ours_module}, {"dt", s.ours_dt > 0 ? s.ours_dt : s.dt}};
+  if (!s.ours_module.empty()) j["ours_rescored"] = {{"module", s.ours_module}, {"dt", s.ours_dt}};
   return j;
 }
 
