@@ -27,7 +27,7 @@ constexpr bool kMomentumAboutRoot = std::is_same_v<Real, float>;
 // to match; absolute positions rounded to float would carry ulp(|x|) of
 // noise into the stiff ground springs (docs/precision.md). Double works in W.
 constexpr bool kRelativePositions = std::is_same_v<Real, float>;
-using Wide = stdx::fixed_size_simd<double, kLaneWidth>;
+using Wide = lanes::DoubleLanes<kLaneWidth>;
 struct LaneOrigin {
   Wide e[3];
 };

@@ -9,10 +9,14 @@
 
 namespace engine::lanes {
 
+// On the target's ABI for N floats (in a register where one holds them), as LanesD.
 template <int N>
-class FloatLanes : public std::experimental::fixed_size_simd<float, N> {
+using FloatLanesBase = std::experimental::simd<float, std::experimental::simd_abi::deduce_t<float, N>>;
+
+template <int N>
+class FloatLanes : public FloatLanesBase<N> {
  public:
-  using Base = std::experimental::fixed_size_simd<float, N>;
+  using Base = FloatLanesBase<N>;
   using typename Base::mask_type;
   using typename Base::value_type;
   using Base::Base;

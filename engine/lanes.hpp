@@ -36,9 +36,13 @@ inline constexpr int kDoubleWidth =
 #endif
 inline constexpr int kFloatWidth = 2 * kDoubleWidth;
 static_assert(kDoubleWidth >= 4 && (kDoubleWidth & (kDoubleWidth - 1)) == 0, "UBOT_LANES: a power of 2, at least 4");
-using LanesD = stdx::fixed_size_simd<double, kDoubleWidth>;
-using LanesDHalf = stdx::fixed_size_simd<double, kDoubleWidth / 2>;
-using LanesDQuarter = stdx::fixed_size_simd<double, kDoubleWidth / 4>;
+// The ABI the target has for that many doubles (one register: passed in
+// it, not through memory as fixed_size's are), fixed_size if none.
+template <int N>
+using DoubleLanes = stdx::simd<double, stdx::simd_abi::deduce_t<double, N>>;
+using LanesD = DoubleLanes<kDoubleWidth>;
+using LanesDHalf = DoubleLanes<kDoubleWidth / 2>;
+using LanesDQuarter = DoubleLanes<kDoubleWidth / 4>;
 using LanesF = FloatLanes<kFloatWidth>;
 using LanesFHalf = FloatLanes<kFloatWidth / 2>;
 using LanesFQuarter = FloatLanes<kFloatWidth / 4>;
