@@ -60,6 +60,15 @@ void clearPoint(BlockWorkspace::GroundPoint& gp) {
   gp.ft = zero3();
 }
 
+// A vertex out of the ground's reach in every lane: this step's point
+// cleared and its state committed free (blockFinishGroundContacts does not
+// visit it).
+void clearFar(BlockWorkspace& w, int slot) {
+  clearPoint(w.ground_points[slot]);
+  w.ground_mode[slot] = kFree;
+  w.ground_force[slot] = 0.0;
+}
+
 // A vertex the law found free in every lane: no force, and its anchor kept.
 void clearContact(BlockWorkspace::GroundPoint& gp) {
   gp.touching = Mask(false);
@@ -107,6 +116,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
   if constexpr (kImplicit)
     if (w.ground_slide.size() != w.ground_points.size())
       w.ground_slide.assign(w.ground_points.size(), zero3());
+  if (!only_slipped) w.near_count = 0;
   for (int i = 0; i < m.numBodies(); ++i) {
     if (only_slipped && !w.slipped[i]) continue;
     w.f_ground[i] = zero6();
@@ -126,7 +136,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
     const Lanes reach = h * (norm(pointVelocity(w.v[i], centre)) + norm(ang(w.v[i])) * radius) + kMargin;
     const Lanes centre_depth = w.ground_offset - dot(n, centre + w.origin);
     if (stdx::all_of(centre_depth + radius + reach < 0.0)) {
-      for (int k = 0; k < 8; ++k) clearPoint(w.ground_points[8 * b + k]);
+      for (int k = 0; k < 8; ++k) clearFar(w, 8 * b + k);
       if constexpr (kImplicit)
         for (int k = 0; k < 8; ++k) w.ground_slide[8 * b + k] = zero3();
       continue;
@@ -141,10 +151,11 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
       const Vec3 sign = cornerSigns(k);
       const Lanes rough_depth = centre_depth - sign.x() * rise.e[0] - sign.y() * rise.e[1] - sign.z() * rise.e[2];
       if (stdx::all_of(rough_depth + reach < 0.0)) {
-        clearPoint(gp);
+        clearFar(w, slot);
         if constexpr (kImplicit) w.ground_slide[slot] = zero3();
         continue;
       }
+      if (!only_slipped) w.near_points[w.near_count++] = slot;
       const V3 x = centre + mul(R, boxCorner(box.half, k));  // in L
       const V3 xw = x + w.origin;
       const Lanes depth = w.ground_offset - dot(n, xw);
@@ -231,98 +242,97 @@ GroundCorrections finishGroundContacts(const Model& m, BlockWorkspace& w, bool c
   const bool this_step = o.sliding_friction_this_step;
   Mask violations(false), normals(false), landings(false);
   if (!commit) std::fill(w.slipped.begin(), w.slipped.end(), 0);
-  for (int b = 0; b < m.numBoxes(); ++b) {
-    const int i = m.boxes[b].body;
-    for (int k = 0; k < 8; ++k) {
-      const int slot = 8 * b + k;
-      BlockWorkspace::GroundPoint& gp = w.ground_points[slot];
-      if (!commit) {
-        // A vertex in the ground that the step's start judged leaving (its
-        // predicted depth or force not positive) but that the step's new
-        // velocity keeps in it: switched on, since its spring-damper at the
-        // step's end pushes. Without it a stiff ground (h^2 k above about
-        // twice a vertex's mass) lets a resting vertex touch every other step
-        // only, with no friction (docs/engine.md, "Box-ground").
-        const Mask free_in = !gp.touching && gp.depth > 0.0 && Mask(o.landing_by_new_velocity);
-        if (stdx::any_of(free_in)) {
-          const Lanes vn1 = gp.vn + h * dot(n, pointVelocity(w.a[i], gp.x));
-          const Mask lands = free_in && gp.depth - h * vn1 > 0.0 &&
-                             cp.stiffness * (gp.depth - h * vn1) - cp.damping * vn1 > 0.0;
-          if (stdx::any_of(lands)) {
-            w.slipped[i] = 1;
-            landings = landings || lands;
-            gp.must_touch = gp.must_touch || lands;
-          }
-        }
-      }
-      if (stdx::none_of(gp.touching)) {  // free everywhere: its anchor is never read
-        if (commit) {
-          w.ground_mode[slot] = kFree;
-          w.ground_force[slot] = 0.0;
-          gp.must_slide = Mask(false);
-          gp.redone = Mask(false);
-          gp.must_touch = Mask(false);
-          gp.lifts = Mask(false);
-        }
-        continue;
-      }
-      // The point's share of the body's spatial acceleration gives the
-      // implicit part of its forces.
-      const V3 acc = pointVelocity(w.a[i], gp.x);
-      const Lanes fn_linear = gp.fn - imp_n * dot(n, acc);
-      const Lanes fn = onlyWhere(gp.touching, lanes::max(Lanes(0.0), fn_linear));
-      if (!commit && kImplicit) {
-        const Mask pulls =
-            gp.touching && !gp.sticking && !gp.lifts && fn_linear < 0.0 && squaredNorm(w.ground_slide[slot]) > 0.0;
-        if (stdx::any_of(pulls)) {  // redone as a slip is: ground law for the body, whole pass
+  // Only the points the ground law computed: the rest are free, committed so.
+  for (int near = 0; near < w.near_count; ++near) {
+    const int slot = w.near_points[near];
+    const int i = m.boxes[slot / 8].body;
+    BlockWorkspace::GroundPoint& gp = w.ground_points[slot];
+    if (!commit) {
+      // A vertex in the ground that the step's start judged leaving (its
+      // predicted depth or force not positive) but that the step's new
+      // velocity keeps in it: switched on, since its spring-damper at the
+      // step's end pushes. Without it a stiff ground (h^2 k above about
+      // twice a vertex's mass) lets a resting vertex touch every other step
+      // only, with no friction (docs/engine.md, "Box-ground").
+      const Mask free_in = !gp.touching && gp.depth > 0.0 && Mask(o.landing_by_new_velocity);
+      if (stdx::any_of(free_in)) {
+        const Lanes vn1 = gp.vn + h * dot(n, pointVelocity(w.a[i], gp.x));
+        const Mask lands = free_in && gp.depth - h * vn1 > 0.0 &&
+                           cp.stiffness * (gp.depth - h * vn1) - cp.damping * vn1 > 0.0;
+        if (stdx::any_of(lands)) {
           w.slipped[i] = 1;
-          violations = violations || pulls;
-          gp.lifts = gp.lifts || pulls;
+          landings = landings || lands;
+          gp.must_touch = gp.must_touch || lands;
         }
       }
-      V3 ft = select(gp.sticking, gp.ft - imp_t * tangential(n, acc),
-                     kImplicit ? fn * w.ground_slide[slot] : gp.ft);
-      const Lanes limit = cp.ground_friction * fn;
-      const Lanes size = norm(ft);
-      // Static friction exceeded: slide, with the force on the cone.
-      const Mask beyond = gp.sticking && size > limit;
-      violations = violations || beyond;
-      if (stdx::any_of(beyond)) w.slipped[i] = 1;
-      gp.must_slide = gp.must_slide || beyond;
-      ft = select(beyond, (limit / select(beyond, size, Lanes(1.0))) * ft, ft);
-      gp.onset = select(beyond, ft, gp.onset);
-      const Mask sticks = gp.sticking && !beyond;
-      if (!commit && this_step) {
-        // Coulomb with this step's normal force: a sliding vertex whose
-        // normal force came out off the one its friction used is redone with
-        // it, once per step (so no iteration can run away where friction
-        // presses a box harder into the ground). Not yet one whose stick
-        // broke: its normal force here is that of the stick's far larger
-        // friction; the pass that slides it gives the one to use. Nor one
-        // slower than stick_speed, which sticks next step: at rest (landing)
-        // its slip's direction is round-off's.
-        const Mask sliding = gp.slipping && !gp.redone;
-        const Lanes n_used = lanes::min(w.ground_force[slot], gp.fn);  // as blockGroundContacts, not yet redone
-        const Mask off = sliding && lanes::abs(fn - n_used) > cp.normal_redo * lanes::max(fn, n_used);
-        if (stdx::any_of(off)) {
-          w.slipped[i] = 1;
-          normals = normals || off;
-          gp.redone = gp.redone || off;
-          gp.n_step = select(off, fn, gp.n_step);
-        }
-      }
-      if (!commit) continue;
-      // A sliding anchor remembers the friction's direction.
-      const V3 kept = select(gp.lands_stuck, gp.on_plane, w.anchor[slot]);  // as blockGroundContacts took it
-      const V3 anchor = select(sticks, kept, gp.on_plane + (1.0 / cp.tangent_stiffness) * ft);
-      w.anchor[slot] = select(gp.touching, anchor, w.anchor[slot]);
-      w.ground_mode[slot] = select(sticks, Lanes(kSticking), onlyWhere(gp.touching, Lanes(kSliding)));
-      w.ground_force[slot] = fn;
-      gp.must_slide = Mask(false);
-      gp.redone = Mask(false);
-      gp.must_touch = Mask(false);
-      gp.lifts = Mask(false);
     }
+    if (stdx::none_of(gp.touching)) {  // free everywhere: its anchor is never read
+      if (commit) {
+        w.ground_mode[slot] = kFree;
+        w.ground_force[slot] = 0.0;
+        gp.must_slide = Mask(false);
+        gp.redone = Mask(false);
+        gp.must_touch = Mask(false);
+        gp.lifts = Mask(false);
+      }
+      continue;
+    }
+    // The point's share of the body's spatial acceleration gives the
+    // implicit part of its forces.
+    const V3 acc = pointVelocity(w.a[i], gp.x);
+    const Lanes fn_linear = gp.fn - imp_n * dot(n, acc);
+    const Lanes fn = onlyWhere(gp.touching, lanes::max(Lanes(0.0), fn_linear));
+    if (!commit && kImplicit) {
+      const Mask pulls =
+          gp.touching && !gp.sticking && !gp.lifts && fn_linear < 0.0 && squaredNorm(w.ground_slide[slot]) > 0.0;
+      if (stdx::any_of(pulls)) {  // redone as a slip is: ground law for the body, whole pass
+        w.slipped[i] = 1;
+        violations = violations || pulls;
+        gp.lifts = gp.lifts || pulls;
+      }
+    }
+    V3 ft = select(gp.sticking, gp.ft - imp_t * tangential(n, acc),
+                   kImplicit ? fn * w.ground_slide[slot] : gp.ft);
+    const Lanes limit = cp.ground_friction * fn;
+    const Lanes size = norm(ft);
+    // Static friction exceeded: slide, with the force on the cone.
+    const Mask beyond = gp.sticking && size > limit;
+    violations = violations || beyond;
+    if (stdx::any_of(beyond)) w.slipped[i] = 1;
+    gp.must_slide = gp.must_slide || beyond;
+    ft = select(beyond, (limit / select(beyond, size, Lanes(1.0))) * ft, ft);
+    gp.onset = select(beyond, ft, gp.onset);
+    const Mask sticks = gp.sticking && !beyond;
+    if (!commit && this_step) {
+      // Coulomb with this step's normal force: a sliding vertex whose
+      // normal force came out off the one its friction used is redone with
+      // it, once per step (so no iteration can run away where friction
+      // presses a box harder into the ground). Not yet one whose stick
+      // broke: its normal force here is that of the stick's far larger
+      // friction; the pass that slides it gives the one to use. Nor one
+      // slower than stick_speed, which sticks next step: at rest (landing)
+      // its slip's direction is round-off's.
+      const Mask sliding = gp.slipping && !gp.redone;
+      const Lanes n_used = lanes::min(w.ground_force[slot], gp.fn);  // as blockGroundContacts, not yet redone
+      const Mask off = sliding && lanes::abs(fn - n_used) > cp.normal_redo * lanes::max(fn, n_used);
+      if (stdx::any_of(off)) {
+        w.slipped[i] = 1;
+        normals = normals || off;
+        gp.redone = gp.redone || off;
+        gp.n_step = select(off, fn, gp.n_step);
+      }
+    }
+    if (!commit) continue;
+    // A sliding anchor remembers the friction's direction.
+    const V3 kept = select(gp.lands_stuck, gp.on_plane, w.anchor[slot]);  // as blockGroundContacts took it
+    const V3 anchor = select(sticks, kept, gp.on_plane + (1.0 / cp.tangent_stiffness) * ft);
+    w.anchor[slot] = select(gp.touching, anchor, w.anchor[slot]);
+    w.ground_mode[slot] = select(sticks, Lanes(kSticking), onlyWhere(gp.touching, Lanes(kSliding)));
+    w.ground_force[slot] = fn;
+    gp.must_slide = Mask(false);
+    gp.redone = Mask(false);
+    gp.must_touch = Mask(false);
+    gp.lifts = Mask(false);
   }
   return {violations, normals, landings};
 }

@@ -86,6 +86,11 @@ struct alignas(kApartBytes) BlockWorkspaceT : TreeData<L> {
   L ground_offset;
   ApartVector<L> ground_mode, ground_force;
   ApartVector<GroundPoint> ground_points;
+  // The ground points the step's ground law computed (in slot order; the
+  // rest are out of reach in every lane, free, their force 0): the ones
+  // blockFinishGroundContacts visits.
+  ApartVector<int> near_points;
+  int near_count = 0;
   // Per ground point, only under Options::sliding_friction_implicit (else
   // empty, so the default law's points stay small): the friction per newton
   // of normal force of a sliding vertex (0 elsewhere).
