@@ -64,9 +64,11 @@ void clearPoint(BlockWorkspace::GroundPoint& gp) {
 // cleared and its state committed free (blockFinishGroundContacts does not
 // visit it).
 void clearFar(BlockWorkspace& w, int slot) {
+  if (w.far_clean[slot]) return;
   clearPoint(w.ground_points[slot]);
   w.ground_mode[slot] = kFree;
   w.ground_force[slot] = 0.0;
+  w.far_clean[slot] = 1;
 }
 
 // A vertex the law found free in every lane: no force, and its anchor kept.
@@ -156,6 +158,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
         continue;
       }
       if (!only_slipped) w.near_points[w.near_count++] = slot;
+      w.far_clean[slot] = 0;
       const V3 x = centre + mul(R, boxCorner(box.half, k));  // in L
       const V3 xw = x + w.origin;
       const Lanes depth = w.ground_offset - dot(n, xw);

@@ -115,6 +115,7 @@ void gather(const Model& m, const BatchState& s, int block, BlockWorkspace& w, L
     w.ground_mode[r] = load(mode, r);
     w.ground_force[r] = load(force, r);
   }
+  std::fill(w.far_clean.begin(), w.far_clean.end(), 0);
 }
 
 // A float step that does not load (Residency): the positions re-based on

@@ -8,7 +8,7 @@ BlockWorkspaceT<L>::BlockWorkspaceT(const Model& m)
       torque_input(m.numJoints()), limit_force(m.numJoints()),
       limit_switched(m.numJoints(), 0), rebuild(m.numBodies(), 0), anchor(m.numGroundPoints()),
       ground_mode(m.numGroundPoints()), ground_force(m.numGroundPoints()), ground_points(m.numGroundPoints()),
-      near_points(m.numGroundPoints(), 0),
+      near_points(m.numGroundPoints(), 0), far_clean(m.numGroundPoints(), 0),
       slipped(m.numBodies(), 0), box_centre(m.numBoxes()), momentum_valid(false), self_contacts(kWidth, SelfContacts(m)) {
   for (GroundPoint& gp : ground_points) {
     gp.touching = gp.sticking = gp.must_slide = Mask(false);

@@ -91,6 +91,9 @@ struct alignas(kApartBytes) BlockWorkspaceT : TreeData<L> {
   // blockFinishGroundContacts visits.
   ApartVector<int> near_points;
   int near_count = 0;
+  // Per ground point: 1 while it has stayed out of reach since it was last
+  // cleared and committed free (nothing to write again); 0 after a load.
+  ApartVector<unsigned char> far_clean;
   // Per ground point, only under Options::sliding_friction_implicit (else
   // empty, so the default law's points stay small): the friction per newton
   // of normal force of a sliding vertex (0 elsewhere).
