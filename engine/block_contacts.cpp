@@ -62,10 +62,12 @@ void clearPoint(BlockWorkspace::GroundPoint& gp) {
 
 // A vertex out of the ground's reach in every lane: this step's point
 // cleared and its state committed free (blockFinishGroundContacts does not
-// visit it).
+// visit it), with no sliding friction under the implicit law.
+template <bool kImplicit>
 void clearFar(BlockWorkspace& w, int slot) {
   if (w.far_clean[slot]) return;
   clearPoint(w.ground_points[slot]);
+  if constexpr (kImplicit) w.ground_slide[slot] = zero3();
   w.ground_mode[slot] = kFree;
   w.ground_force[slot] = 0.0;
   w.far_clean[slot] = 1;
@@ -138,9 +140,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
     const Lanes reach = h * (norm(pointVelocity(w.v[i], centre)) + norm(ang(w.v[i])) * radius) + kMargin;
     const Lanes centre_depth = w.ground_offset - dot(n, centre + w.origin);
     if (stdx::all_of(centre_depth + radius + reach < 0.0)) {
-      for (int k = 0; k < 8; ++k) clearFar(w, 8 * b + k);
-      if constexpr (kImplicit)
-        for (int k = 0; k < 8; ++k) w.ground_slide[8 * b + k] = zero3();
+      for (int k = 0; k < 8; ++k) clearFar<kImplicit>(w, 8 * b + k);
       continue;
     }
     const M3 R = mul(w.R[i], box.pose.R);
@@ -153,8 +153,7 @@ void groundContacts(const Model& m, BlockWorkspace& w, Lanes& count, bool only_s
       const Vec3 sign = cornerSigns(k);
       const Lanes rough_depth = centre_depth - sign.x() * rise.e[0] - sign.y() * rise.e[1] - sign.z() * rise.e[2];
       if (stdx::all_of(rough_depth + reach < 0.0)) {
-        clearFar(w, slot);
-        if constexpr (kImplicit) w.ground_slide[slot] = zero3();
+        clearFar<kImplicit>(w, slot);
         continue;
       }
       if (!only_slipped) w.near_points[w.near_count++] = slot;
